@@ -1,0 +1,123 @@
+//! Big-float evaluation of E(n) and F(n) with rigorous error bounds, for real n and for exact values.
+//!
+//! **Real n** ([`energy_approx`]). The closed forms are 0/0 at n = −2 and n = −4, and evaluating
+//! them as written cancels catastrophically nearby. Write n = r + ε about the nearest root
+//! r ∈ {−2, −4} of N(n) = n + 2^(−n/2); since r + 2^(−r/2) = 0,
+//!
+//! ```text
+//! N(n) = ε + 2^(−r/2)·(2^(−ε/2) − 1) = ε + 2^(−r/2)·expm1(−ε·ln2/2)
+//! ```
+//!
+//! exactly, for every n. The factor ε of (n+2)(n+4) cancels symbolically, leaving
+//! E/(8π) = (1 + 2^(−r/2)·expm1(−ε ln2/2)/ε) / m with m the other factor (n+4 or n+2), which has
+//! only the mild cancellation of 1 − ln 2 or 1 − 2 ln 2 at ε → 0, and reaches the limits of
+//! MATH.md at ε = 0. ε and m are exact rationals (n is taken exactly as typed). Blinn-Phong without
+//! the cosine is E = −8π·expm1(−ε ln2/2)/ε with ε = n + 2.
+//!
+//! **Exact values** ([`exact_approx`]): a + b√2 (+ (c + d√2)·ln 2), times π^±1.
+
+use rug::{Float, Rational};
+
+use crate::error::Result;
+use crate::exact::{QSqrt2, Rat, WithLn2};
+use crate::numeric::Approx;
+
+use super::{Energy, Factor, Lobe};
+
+/// E(n) at real n and working precision `prec`, with its error bound.
+///
+/// # Errors
+/// [`crate::Error::Diverges`] outside the lobe's domain.
+pub fn energy_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Approx> {
+    lobe.check_domain(n)?;
+    let pi = Approx::pi(prec);
+    let q = |r: Rational| Approx::rational(&r, prec);
+    let e = match lobe {
+        Lobe::Phong => pi.mul_pow2(1).div(&q(Rational::from(n + 1))),
+        Lobe::PhongBrdf => pi.mul_pow2(1).div(&q(Rational::from(n + 2))),
+        Lobe::BlinnPhongBrdf => {
+            let (r, other): (i32, Rational) = if *n >= -3 {
+                (-2, Rational::from(n + 4))
+            } else {
+                (-4, Rational::from(n + 2))
+            };
+            let eps = Rational::from(n - r);
+            // 1 + 2^(−r/2)·expm1(−ε ln2/2)/ε, or its limit 1 − 2^(−r/2)·ln2/2 at ε = 0.
+            let s = -r / 2; // 2^(−r/2) = 2^s
+            let ratio = expm1_ratio(&eps, prec);
+            let one = Approx::new(Float::with_val(prec, 1), 0.0);
+            let num = one.add(&ratio.mul_pow2(s));
+            pi.mul_pow2(3).mul(&num).div(&q(other))
+        }
+        Lobe::BlinnPhong => {
+            let eps = Rational::from(n + 2);
+            pi.mul_pow2(3).mul(&expm1_ratio(&eps, prec).neg())
+        }
+    };
+    Ok(e)
+}
+
+/// expm1(−ε·ln2/2)/ε, and its limit −ln2/2 at ε = 0.
+fn expm1_ratio(eps: &Rational, prec: u32) -> Approx {
+    let half_ln2 = Approx::ln2(prec).mul_pow2(-1);
+    if eps.is_zero() {
+        return half_ln2.neg();
+    }
+    let e = Approx::rational(eps, prec);
+    half_ln2.mul(&e).neg().expm1().div(&e)
+}
+
+/// F(n) = 1/E(n) at real n; see [`energy_approx`].
+///
+/// # Errors
+/// As [`energy_approx`].
+pub fn factor_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Approx> {
+    Ok(energy_approx(lobe, n, prec)?.recip())
+}
+
+/// An element a + b√2 of Q(√2) as an [`Approx`].
+pub fn qsqrt2_approx<R: Rat>(x: &QSqrt2<R>, prec: u32) -> Approx {
+    let (a, b) = x.float_parts(prec);
+    // b·√2 is two roundings of b and √2 and one of the product.
+    let b_err = if x.b().is_zero() { 0.0 } else { 4.0 };
+    Approx::rounded(a).add(&Approx::new(b, b_err))
+}
+
+/// An element α + β·ln 2 as an [`Approx`].
+pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Approx {
+    let alg = qsqrt2_approx(x.alg(), prec);
+    if x.ln2_part().is_zero() {
+        return alg;
+    }
+    alg.add(&qsqrt2_approx(x.ln2_part(), prec).mul(&Approx::ln2(prec)))
+}
+
+/// An exact energy or factor, as a float of `prec` bits with its error bound.
+pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Approx {
+    let pi = Approx::pi(prec);
+    match v {
+        ExactValue::Energy(e) => with_ln2_approx(&e.over_pi, prec).mul(&pi),
+        ExactValue::Factor(Factor::Algebraic { times_pi }) => {
+            qsqrt2_approx(times_pi, prec).div(&pi)
+        }
+        ExactValue::Factor(Factor::Reciprocal { energy_over_pi }) => {
+            with_ln2_approx(energy_over_pi, prec).mul(&pi).recip()
+        }
+    }
+}
+
+/// Either exact quantity, for [`exact_approx`].
+#[derive(Debug)]
+pub enum ExactValue<'a, R> {
+    /// E(n).
+    Energy(&'a Energy<R>),
+    /// F(n).
+    Factor(&'a Factor<R>),
+}
+
+impl<R> Clone for ExactValue<'_, R> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<R> Copy for ExactValue<'_, R> {}

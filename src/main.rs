@@ -1,0 +1,170 @@
+//! The `brdfnorm` command: parses arguments, calls the library, prints, maps outcomes to exit codes
+//! (0 all checks passed, 1 a check failed, 2 bad input or an environment problem).
+
+use std::io::{IsTerminal, Write};
+use std::process::ExitCode;
+
+use brdfnorm::lobe::{Exponent, Lobe, closed};
+use brdfnorm::{Quantity, report, verify};
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+#[derive(Parser)]
+#[command(
+    name = "brdfnorm",
+    version,
+    about = "Derive and verify the energy-normalization factors of specular lobes, exactly."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Check, for every lobe and integer n in a range, that the closed form and direct integration
+    /// agree exactly and that the correctly rounded digits match an independent big-float evaluation.
+    #[command(
+        after_help = "Examples:\n  brdfnorm verify\n  brdfnorm verify --lobe blinn-phong-brdf --n -8..=64 --digits 100\n  brdfnorm verify --n 0..=10000 --json > report.json\n\nExit status: 0 all checks passed, 1 a check failed, 2 bad input."
+    )]
+    Verify {
+        /// Lobe to check (repeatable): phong, phong-brdf, blinn-phong-brdf, blinn-phong. Default: all.
+        #[arg(long = "lobe", value_name = "LOBE", value_parser = parse_lobe)]
+        lobes: Vec<Lobe>,
+        /// Exponent range A..=B.
+        #[arg(
+            long,
+            value_name = "A..=B",
+            default_value = "0..=256",
+            allow_hyphen_values = true
+        )]
+        n: String,
+        /// Significant digits of the big-float checks.
+        #[arg(long, default_value_t = 50)]
+        digits: u64,
+        /// Print one JSON document instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print the normalization factor F(n) (or the energy E(n)) correctly rounded, or exactly.
+    #[command(
+        after_help = "Examples:\n  brdfnorm factor blinn-phong-brdf --n 37\n  brdfnorm factor blinn-phong-brdf --n 1 --exact      # (15/4 − 15/8·√2)/π\n  brdfnorm factor blinn-phong --n -2 --exact          # 1/(π·(4·ln 2))\n  brdfnorm factor blinn-phong-brdf --n -1.999999999999 --digits 40\n\nn is read exactly as typed (a decimal or a fraction is a rational, never rounded through f64)."
+    )]
+    Factor {
+        /// The lobe: phong, phong-brdf, blinn-phong-brdf or blinn-phong.
+        #[arg(value_parser = parse_lobe)]
+        lobe: Lobe,
+        /// The exponent: an integer, a decimal (-1.5, 2e-12) or a fraction (3/2).
+        #[arg(long, allow_hyphen_values = true)]
+        n: String,
+        /// Significant digits, correctly rounded.
+        #[arg(long, default_value_t = 50)]
+        digits: u64,
+        /// Print the exact value (integer n only) instead of digits.
+        #[arg(long)]
+        exact: bool,
+        /// Print the energy E(n) rather than the factor F(n) = 1/E(n).
+        #[arg(long)]
+        energy: bool,
+    },
+}
+
+fn parse_lobe(s: &str) -> Result<Lobe, String> {
+    s.parse::<Lobe>().map_err(|e| e.to_string())
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match run(cli) {
+        Ok(code) => ExitCode::from(code),
+        Err(e) => {
+            eprintln!("brdfnorm: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(cli: Cli) -> brdfnorm::Result<u8> {
+    match cli.command {
+        Command::Verify {
+            lobes,
+            n,
+            digits,
+            json,
+        } => {
+            let (start, end) = verify::parse_range(&n)?;
+            let lobes = if lobes.is_empty() {
+                Lobe::ALL.to_vec()
+            } else {
+                lobes
+            };
+            let cfg = verify::Config::new(lobes, start, end, digits)?;
+            let bar = progress_bar(verify::exponents(&cfg) * cfg.lobes.len() as u64, json);
+            let report = verify::run(&cfg, &|| bar.inc(1));
+            bar.finish_and_clear();
+            let out = if json {
+                serde_json::to_string_pretty(&report).expect("report serializes") + "\n"
+            } else {
+                report::verify_text(&report)
+            };
+            print_out(&out);
+            Ok(if report.passed() { 0 } else { 1 })
+        }
+        Command::Factor {
+            lobe,
+            n,
+            digits,
+            exact,
+            energy,
+        } => {
+            let n: Exponent = n.parse()?;
+            let quantity = if energy {
+                Quantity::Energy
+            } else {
+                Quantity::Factor
+            };
+            let line = if exact {
+                let k = n.exact_integer()?;
+                let e = closed::energy::<rug::Rational>(lobe, k)?;
+                if energy {
+                    e.to_string()
+                } else {
+                    e.factor().to_string()
+                }
+            } else {
+                brdfnorm::digits(lobe, quantity, &n, digits)?.to_string()
+            };
+            print_out(&(line + "\n"));
+            Ok(0)
+        }
+    }
+}
+
+fn print_out(s: &str) {
+    let mut out = std::io::stdout().lock();
+    // A closed pipe (e.g. `| head`) is not an error worth a panic.
+    let _ = out.write_all(s.as_bytes()).and_then(|()| out.flush());
+}
+
+/// A progress bar on a terminal, nothing when piped or with --json.
+fn progress_bar(len: u64, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{spinner} verifying [{bar:40}] {pos}/{len} exponents ({eta})",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    bar
+}

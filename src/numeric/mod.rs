@@ -1,0 +1,8 @@
+//! Big-float evaluation with guaranteed digits (rug/MPFR).
+
+mod approx;
+mod decimal;
+pub mod precision;
+
+pub use approx::Approx;
+pub use decimal::{Decimal, decide, exact_float, round_to_digits};

@@ -1,0 +1,46 @@
+//! The one precision policy of brdfnorm (README, "Precision").
+//!
+//! - A result printed to D significant digits is the correctly rounded (to nearest) decimal of the
+//!   exact value: every digit is right.
+//! - It is found by Ziv's strategy: evaluate at working precision p with a rigorous relative error
+//!   bound k·2^(−p) (running error analysis, [`super::Approx`]); keep as many decimal digits as that
+//!   bound certifies; if the digits past the D-th cannot tell which way to round, raise p and retry.
+//! - The first attempt carries [`GUARD_DIGITS`] digits beyond D, so a retry is needed about once in
+//!   10^GUARD_DIGITS evaluations; each retry multiplies p by 3/2.
+//! - D is limited to [`MAX_DIGITS`]; the loop gives up (an error, never a wrong digit) at
+//!   [`max_precision`].
+
+/// The most significant digits one may ask for (ten million; π alone takes minutes beyond).
+pub const MAX_DIGITS: u64 = 10_000_000;
+
+/// Decimal digits computed beyond the requested ones on the first attempt.
+pub const GUARD_DIGITS: u64 = 12;
+
+/// log2(10), rounded up: bits per decimal digit for sizing precisions.
+pub const BITS_PER_DIGIT: f64 = 3.321_928_094_887_363;
+
+/// The working precision (bits) of the first attempt for `digits` significant digits, allowing
+/// `slack_bits` for error amplification known in advance.
+pub fn initial_precision(digits: u64, slack_bits: u32) -> u32 {
+    let bits = ((digits + GUARD_DIGITS) as f64 * BITS_PER_DIGIT).ceil() as u64
+        + 16
+        + u64::from(slack_bits);
+    u32::try_from(bits).unwrap_or(u32::MAX)
+}
+
+/// The precision at which the Ziv loop gives up: far beyond anything a value of this crate needs.
+pub fn max_precision(digits: u64) -> u32 {
+    u32::try_from(digits.saturating_mul(64).saturating_add(1 << 16)).unwrap_or(u32::MAX)
+}
+
+/// Checks a requested digit count.
+///
+/// # Errors
+/// [`crate::Error::DigitsOutOfRange`] for 0 or more than [`MAX_DIGITS`].
+pub fn check_digits(digits: u64) -> crate::Result<()> {
+    if digits == 0 || digits > MAX_DIGITS {
+        Err(crate::Error::DigitsOutOfRange(digits))
+    } else {
+        Ok(())
+    }
+}

@@ -1,0 +1,332 @@
+//! `verify`: for every lobe and integer n in a range, the two exact routes agree exactly, and the
+//! exact value rounded to D digits equals the independent big-float evaluation.
+//!
+//! Checks per (lobe, n) in the lobe's domain:
+//!
+//! 1. **routes** — route (a), the closed form ([`lobe::closed`]), equals route (b), direct
+//!    integration ([`lobe::direct`]), as exact numbers in Q(√2)(+ ln 2);
+//! 2. **binomial** — for even 0 ≤ n ≤ [`BINOMIAL_MAX_N`] on the Blinn-Phong lobes, a third exact
+//!    route (binomial expansion in t) equals route (b);
+//! 3. **energy digits** / 4. **factor digits** — E(n) and F(n) from route (a), correctly rounded to
+//!    D digits, equal the correctly rounded stable real-n evaluation ([`lobe::float`]), which shares
+//!    no code with the exact routes beyond MPFR.
+//!
+//! Exponents outside a lobe's domain are skipped and counted, after checking that route (b) also
+//! finds the integral divergent there.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+use rug::Rational;
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::lobe::closed::{self, ClosedForm};
+use crate::lobe::float::{ExactValue, energy_approx, exact_approx, factor_approx};
+use crate::lobe::{Energy, Lobe, MAX_EXACT_N, direct};
+use crate::numeric::{Decimal, round_to_digits};
+
+/// The largest n for the binomial route (its cost grows like n²).
+pub const BINOMIAL_MAX_N: i64 = 512;
+/// The longest exponent range one `verify` run accepts.
+pub const MAX_RANGE_LEN: u64 = 200_001;
+
+/// What to verify.
+#[derive(Clone, Debug)]
+pub struct Config {
+    /// Lobes, in order.
+    pub lobes: Vec<Lobe>,
+    /// First exponent.
+    pub start: i64,
+    /// Last exponent (inclusive).
+    pub end: i64,
+    /// Significant digits for the float checks.
+    pub digits: u64,
+}
+
+impl Config {
+    /// Validates the range and digits.
+    ///
+    /// # Errors
+    /// [`Error::ReversedRange`], [`Error::ExponentOutOfRange`], [`Error::DigitsOutOfRange`].
+    pub fn new(lobes: Vec<Lobe>, start: i64, end: i64, digits: u64) -> Result<Self> {
+        if start > end {
+            return Err(Error::ReversedRange { start, end });
+        }
+        for n in [start, end] {
+            if n.unsigned_abs() > MAX_EXACT_N {
+                return Err(Error::ExponentOutOfRange {
+                    n: n.to_string(),
+                    what: "verify",
+                    max: MAX_EXACT_N,
+                });
+            }
+        }
+        if (end - start) as u64 + 1 > MAX_RANGE_LEN {
+            return Err(Error::BadRange(format!(
+                "{start}..={end} (more than {MAX_RANGE_LEN} exponents)"
+            )));
+        }
+        crate::numeric::precision::check_digits(digits)?;
+        Ok(Config {
+            lobes,
+            start,
+            end,
+            digits,
+        })
+    }
+}
+
+/// Parses `A..=B` (also `A..B` as exclusive, and a single `N`).
+///
+/// # Errors
+/// [`Error::BadRange`] or [`Error::ReversedRange`].
+///
+/// ```
+/// assert_eq!(brdfnorm::verify::parse_range("0..=256").unwrap(), (0, 256));
+/// assert_eq!(brdfnorm::verify::parse_range("-4..=-2").unwrap(), (-4, -2));
+/// assert!(brdfnorm::verify::parse_range("5..=1").is_err());
+/// ```
+pub fn parse_range(s: &str) -> Result<(i64, i64)> {
+    let bad = || Error::BadRange(s.to_string());
+    let t = s.trim().replace('−', "-");
+    let (a, b) = if let Some((a, b)) = t.split_once("..=") {
+        (
+            a.trim().parse::<i64>().map_err(|_| bad())?,
+            b.trim().parse::<i64>().map_err(|_| bad())?,
+        )
+    } else if let Some((a, b)) = t.split_once("..") {
+        let b = b.trim().parse::<i64>().map_err(|_| bad())?;
+        (
+            a.trim().parse::<i64>().map_err(|_| bad())?,
+            b.checked_sub(1).ok_or_else(bad)?,
+        )
+    } else {
+        let n = t.parse::<i64>().map_err(|_| bad())?;
+        (n, n)
+    };
+    if a > b {
+        return Err(Error::ReversedRange { start: a, end: b });
+    }
+    Ok((a, b))
+}
+
+/// The kind of a check.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Check {
+    /// Closed form = direct integration, exactly.
+    Routes,
+    /// Binomial expansion = direct integration, exactly.
+    Binomial,
+    /// Both routes agree the integral diverges.
+    Divergence,
+    /// E rounded from the exact value = E from the real-n big-float evaluation.
+    EnergyDigits,
+    /// F rounded from the exact value = F from the real-n big-float evaluation.
+    FactorDigits,
+}
+
+/// A failed check: the witness exponent and the two values that differ.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Failure {
+    /// The lobe.
+    pub lobe: Lobe,
+    /// The witness exponent.
+    pub n: i64,
+    /// Which check.
+    pub check: Check,
+    /// The first value (closed form, or the exact value rounded).
+    pub expected: String,
+    /// The second value (direct route, or the big-float evaluation).
+    pub got: String,
+}
+
+/// One lobe's results.
+#[derive(Clone, Debug, Serialize)]
+pub struct LobeReport {
+    /// The lobe.
+    pub lobe: Lobe,
+    /// First exponent.
+    pub start: i64,
+    /// Last exponent.
+    pub end: i64,
+    /// Exponents outside the domain (skipped after the divergence check).
+    pub skipped: u64,
+    /// Checks run.
+    pub checks: u64,
+    /// Checks passed.
+    pub passed: u64,
+    /// Failures, by increasing n (all of them; printing may truncate).
+    pub failures: Vec<Failure>,
+    /// Wall time for this lobe, seconds (not part of any golden output).
+    pub seconds: f64,
+}
+
+/// The whole run.
+#[derive(Clone, Debug, Serialize)]
+pub struct Report {
+    /// Significant digits of the float checks.
+    pub digits: u64,
+    /// Strength of the verdict, as MATH.md defines it.
+    pub strength: &'static str,
+    /// Per lobe.
+    pub lobes: Vec<LobeReport>,
+}
+
+impl Report {
+    /// Whether every check passed.
+    pub fn passed(&self) -> bool {
+        self.lobes.iter().all(|l| l.failures.is_empty())
+    }
+    /// Total checks run.
+    pub fn checks(&self) -> u64 {
+        self.lobes.iter().map(|l| l.checks).sum()
+    }
+    /// Total failures.
+    pub fn failed(&self) -> u64 {
+        self.lobes.iter().map(|l| l.failures.len() as u64).sum()
+    }
+}
+
+/// Runs the checks with the built-in closed forms; `progress` is called once per exponent done.
+pub fn run(cfg: &Config, progress: &(dyn Fn() + Sync)) -> Report {
+    run_with(cfg, closed::energy::<Rational>, progress)
+}
+
+/// Runs the checks with a given closed form (tests substitute wrong ones).
+pub fn run_with(
+    cfg: &Config,
+    closed_form: ClosedForm<Rational>,
+    progress: &(dyn Fn() + Sync),
+) -> Report {
+    let lobes = cfg
+        .lobes
+        .iter()
+        .map(|&lobe| {
+            let t0 = Instant::now();
+            let outcomes: Vec<Outcome> = (cfg.start..=cfg.end)
+                .into_par_iter()
+                .map(|n| {
+                    let o = check_one(lobe, n, cfg.digits, closed_form);
+                    progress();
+                    o
+                })
+                .collect();
+            let mut rep = LobeReport {
+                lobe,
+                start: cfg.start,
+                end: cfg.end,
+                skipped: 0,
+                checks: 0,
+                passed: 0,
+                failures: Vec::new(),
+                seconds: 0.0,
+            };
+            for o in outcomes {
+                rep.skipped += u64::from(o.skipped);
+                rep.checks += o.checks;
+                rep.passed += o.checks - o.failures.len() as u64;
+                rep.failures.extend(o.failures);
+            }
+            rep.seconds = t0.elapsed().as_secs_f64();
+            rep
+        })
+        .collect();
+    Report {
+        digits: cfg.digits,
+        strength: "exact for each integer n in the range; digits correctly rounded",
+        lobes,
+    }
+}
+
+struct Outcome {
+    skipped: bool,
+    checks: u64,
+    failures: Vec<Failure>,
+}
+
+fn check_one(lobe: Lobe, n: i64, digits: u64, closed_form: ClosedForm<Rational>) -> Outcome {
+    let mut out = Outcome {
+        skipped: false,
+        checks: 0,
+        failures: Vec::new(),
+    };
+    let mut fail = |check, expected: String, got: String| {
+        out.failures.push(Failure {
+            lobe,
+            n,
+            check,
+            expected: clip(expected),
+            got: clip(got),
+        });
+    };
+    let a = closed_form(lobe, n);
+    let b = direct::energy::<Rational>(lobe, n);
+    let (a, b) = match (a, b) {
+        (Ok(a), Ok(b)) => (a, b),
+        (Err(Error::Diverges { .. }), Err(Error::Diverges { .. })) => {
+            out.checks = 1;
+            out.skipped = true;
+            return out;
+        }
+        (a, b) => {
+            let show =
+                |r: Result<Energy<Rational>>| r.map_or_else(|e| e.to_string(), |v| v.to_string());
+            out.checks = 1;
+            fail(Check::Divergence, show(a), show(b));
+            return out;
+        }
+    };
+    out.checks += 1;
+    if a != b {
+        fail(Check::Routes, a.to_string(), b.to_string());
+    }
+    if n <= BINOMIAL_MAX_N {
+        if let Some(c) = direct::energy_binomial::<Rational>(lobe, n) {
+            out.checks += 1;
+            if c != b {
+                fail(Check::Binomial, b.to_string(), c.to_string());
+            }
+        }
+    }
+    let nq = Rational::from(n);
+    let fa = a.factor();
+    let pairs = [
+        (Check::EnergyDigits, ExactValue::Energy(&a), true),
+        (Check::FactorDigits, ExactValue::Factor(&fa), false),
+    ];
+    for (check, exact, is_energy) in pairs {
+        out.checks += 1;
+        let from_exact = round_to_digits(digits, 0, |p| Ok(exact_approx(exact, p)));
+        let from_float = round_to_digits(digits, 0, |p| {
+            if is_energy {
+                energy_approx(lobe, &nq, p)
+            } else {
+                factor_approx(lobe, &nq, p)
+            }
+        });
+        let show =
+            |r: &Result<Decimal>| r.as_ref().map_or_else(|e| e.to_string(), |d| d.to_string());
+        match (&from_exact, &from_float) {
+            (Ok(x), Ok(y)) if x == y => {}
+            _ => fail(check, show(&from_exact), show(&from_float)),
+        }
+    }
+    out
+}
+
+fn clip(s: String) -> String {
+    const MAX: usize = 400;
+    if s.chars().count() <= MAX {
+        s
+    } else {
+        let head: String = s.chars().take(MAX).collect();
+        format!("{head}… ({} characters)", s.chars().count())
+    }
+}
+
+/// The number of exponents a config covers per lobe (for progress bars).
+pub fn exponents(cfg: &Config) -> u64 {
+    (cfg.end - cfg.start) as u64 + 1
+}
