@@ -28,7 +28,7 @@
 //! use brdfnorm::lobe::{Exponent, Lobe};
 //! let n: Exponent = "-1.999999999999".parse().unwrap();
 //! let f = brdfnorm::factor_digits(Lobe::BlinnPhongBrdf, &n, 25).unwrap();
-//! assert_eq!(f.to_string(), "1.036987103089436429125331");
+//! assert_eq!(f.to_string(), "0.2593343339362804323847803");
 //! ```
 //!
 //! [`verify`] runs both exact routes and the big-float evaluation against each other over a range.

@@ -3,12 +3,12 @@
 //!
 //! Checks per (lobe, n) in the lobe's domain:
 //!
-//! 1. **routes** — route (a), the closed form ([`lobe::closed`]), equals route (b), direct
-//!    integration ([`lobe::direct`]), as exact numbers in Q(√2)(+ ln 2);
+//! 1. **routes** — route (a), the closed form ([`crate::lobe::closed`]), equals route (b), direct
+//!    integration ([`crate::lobe::direct`]), as exact numbers in Q(√2)(+ ln 2);
 //! 2. **binomial** — for even 0 ≤ n ≤ [`BINOMIAL_MAX_N`] on the Blinn-Phong lobes, a third exact
 //!    route (binomial expansion in t) equals route (b);
 //! 3. **energy digits** / 4. **factor digits** — E(n) and F(n) from route (a), correctly rounded to
-//!    D digits, equal the correctly rounded stable real-n evaluation ([`lobe::float`]), which shares
+//!    D digits, equal the correctly rounded stable real-n evaluation ([`crate::lobe::float`]), which shares
 //!    no code with the exact routes beyond MPFR.
 //!
 //! Exponents outside a lobe's domain are skipped and counted, after checking that route (b) also
@@ -282,12 +282,10 @@ fn check_one(lobe: Lobe, n: i64, digits: u64, closed_form: ClosedForm<Rational>)
     if a != b {
         fail(Check::Routes, a.to_string(), b.to_string());
     }
-    if n <= BINOMIAL_MAX_N {
-        if let Some(c) = direct::energy_binomial::<Rational>(lobe, n) {
-            out.checks += 1;
-            if c != b {
-                fail(Check::Binomial, b.to_string(), c.to_string());
-            }
+    if let Some(c) = (n <= BINOMIAL_MAX_N).then(|| direct::energy_binomial::<Rational>(lobe, n)).flatten() {
+        out.checks += 1;
+        if c != b {
+            fail(Check::Binomial, b.to_string(), c.to_string());
         }
     }
     let nq = Rational::from(n);

@@ -242,11 +242,11 @@ pub(crate) fn fmt_fraction(f: &mut fmt::Formatter<'_>, r: &Rational) -> fmt::Res
     }
 }
 
-/// Exact conversion of a `BigRational` from num into GMP's representation and back is lossless.
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// Exact conversion from num's representation into GMP's and back is lossless.
     #[test]
     fn round_trip_between_backends() {
         let r = BigRational::new(BigInt::from(-123_456_789_i64) << 200usize, BigInt::from(97));
@@ -263,11 +263,7 @@ mod tests {
         assert_eq!(Rational::pow2(-3), Rational::from((1, 8)));
         assert_eq!(BigRational::pow2(5), BigRational::from_i64(32));
         assert_eq!(BigRational::pow2(-5).to_rug(), Rational::pow2(-5));
-        assert!(
-            BigRational::one()
-                .checked_div(&BigRational::zero())
-                .is_none()
-        );
-        assert!(Rational::one().checked_div(&Rational::zero()).is_none());
+        assert!(<BigRational as Rat>::one().checked_div(&<BigRational as Rat>::zero()).is_none());
+        assert!(<Rational as Rat>::one().checked_div(&<Rational as Rat>::zero()).is_none());
     }
 }

@@ -4,8 +4,8 @@
 //! term by term ([`HalfPoly::integrate`]):
 //!
 //! - Phong lobes: 2π ∫₀¹ t^w dt with w = n or n + 1 — a single power.
-//! - Blinn-Phong lobes, [`energy`]: the substitution u = (1+t)/2 (t = 2u − 1, dt = 2 du, t ∈ [0,1]
-//!   ↦ u ∈ [1/2, 1]) turns ((1+t)/2)^(n/2)·t^c into 2u^(n/2)(2u − 1)^c, a polynomial with
+//! - Blinn-Phong lobes, [`energy`]: the substitution u = (1+t)/2 (t = 2u − 1, dt = 2 du, t ∈ \[0, 1\]
+//!   ↦ u ∈ \[1/2, 1\]) turns ((1+t)/2)^(n/2)·t^c into 2u^(n/2)(2u − 1)^c, a polynomial with
 //!   half-integer exponents for odd n; u⁻¹ terms integrate to ln 2 at the exceptional exponents.
 //! - Blinn-Phong lobes, [`energy_binomial`], even n ≥ 0 only: the binomial expansion
 //!   ((1+t)/2)^m = 2^(−m) Σₖ C(m,k) tᵏ in t itself, a third route sharing nothing with the
@@ -65,7 +65,7 @@ pub fn energy<R: Rat>(lobe: Lobe, n: i64) -> Result<Energy<R>> {
 /// ```
 /// use brdfnorm::lobe::{Lobe, direct};
 /// let e = direct::energy_binomial::<rug::Rational>(Lobe::BlinnPhongBrdf, 2).unwrap();
-/// assert_eq!(e.to_string(), "π·(5/3)");
+/// assert_eq!(e.to_string(), "π·(5/6)");
 /// ```
 pub fn energy_binomial<R: Rat>(lobe: Lobe, n: i64) -> Option<Energy<R>> {
     let with_t = match lobe {

@@ -16,7 +16,7 @@
 //!
 //! **Exact values** ([`exact_approx`]): a + b√2 (+ (c + d√2)·ln 2), times π^±1.
 
-use rug::{Float, Rational};
+use rug::{Float, Integer, Rational};
 
 use crate::error::Result;
 use crate::exact::{QSqrt2, Rat, WithLn2};
@@ -75,12 +75,29 @@ pub fn factor_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Approx> {
     Ok(energy_approx(lobe, n, prec)?.recip())
 }
 
+/// a + b√2 written over a common denominator as (A + B√2)/L with integers A, B, L.
+///
+/// Converting a and b to floats separately costs two full-precision divisions; this way the only
+/// full-precision operations are √2, one product and one sum, and L joins the caller's single
+/// division (at 10⁶ digits that is most of the difference between F and π alone).
+fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Approx, Approx) {
+    let (a, b) = (x.a().to_rug(), x.b().to_rug());
+    let l = Integer::from(a.denom().lcm_ref(b.denom()));
+    let int_num = |r: &Rational| r.numer() * Integer::from(l.div_exact_ref(r.denom()));
+    let big = Approx::rounded(Float::with_val(prec, int_num(&a)));
+    let num = if b.is_zero() {
+        big
+    } else {
+        let sqrt2 = Approx::rounded(Float::with_val(prec, 2).sqrt());
+        big.add(&Approx::rounded(Float::with_val(prec, int_num(&b))).mul(&sqrt2))
+    };
+    (num, Approx::rounded(Float::with_val(prec, &l)))
+}
+
 /// An element a + b√2 of Q(√2) as an [`Approx`].
 pub fn qsqrt2_approx<R: Rat>(x: &QSqrt2<R>, prec: u32) -> Approx {
-    let (a, b) = x.float_parts(prec);
-    // b·√2 is two roundings of b and √2 and one of the product.
-    let b_err = if x.b().is_zero() { 0.0 } else { 4.0 };
-    Approx::rounded(a).add(&Approx::new(b, b_err))
+    let (num, den) = over_common_denominator(x, prec);
+    num.div(&den)
 }
 
 /// An element α + β·ln 2 as an [`Approx`].
@@ -93,12 +110,22 @@ pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Approx {
 }
 
 /// An exact energy or factor, as a float of `prec` bits with its error bound.
+///
+/// For E = π(A + B√2)/L and F = (A + B√2)/(Lπ) the full-precision operations are: π, √2 (odd n
+/// only), B·√2, the sum, and one division (L, A and B are integers of far fewer bits than p).
 pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Approx {
     let pi = Approx::pi(prec);
     match v {
-        ExactValue::Energy(e) => with_ln2_approx(&e.over_pi, prec).mul(&pi),
+        ExactValue::Energy(Energy { over_pi }) => match over_pi.as_algebraic() {
+            Some(alg) => {
+                let (num, den) = over_common_denominator(alg, prec);
+                num.mul(&pi).div(&den)
+            }
+            None => with_ln2_approx(over_pi, prec).mul(&pi),
+        },
         ExactValue::Factor(Factor::Algebraic { times_pi }) => {
-            qsqrt2_approx(times_pi, prec).div(&pi)
+            let (num, den) = over_common_denominator(times_pi, prec);
+            num.div(&den.mul(&pi))
         }
         ExactValue::Factor(Factor::Reciprocal { energy_over_pi }) => {
             with_ln2_approx(energy_over_pi, prec).mul(&pi).recip()

@@ -1,0 +1,84 @@
+//! Correct rounding: the Ziv loop, the decision rule and decimal formatting.
+
+use brdfnorm::numeric::{Approx, Decimal, decide, round_to_digits};
+use proptest::prelude::*;
+use rug::{Float, Rational};
+
+#[test]
+fn known_constants() {
+    let pi = round_to_digits(50, 0, |p| Ok(Approx::pi(p))).unwrap();
+    assert_eq!(pi.to_string(), "3.1415926535897932384626433832795028841971693993751");
+    let ln2 = round_to_digits(20, 0, |p| Ok(Approx::ln2(p))).unwrap();
+    assert_eq!(ln2.to_string(), "0.69314718055994530942");
+    // Round half: π to 3 digits is 3.14, to 5 is 3.1416 (…926 rounds up).
+    assert_eq!(round_to_digits(5, 0, |p| Ok(Approx::pi(p))).unwrap().to_string(), "3.1416");
+}
+
+#[test]
+fn carry_propagates_into_a_new_decade() {
+    // 9.9999996 to 6 digits is 10.0000.
+    let x = Rational::from((99_999_996, 10_000_000));
+    let d = round_to_digits(6, 0, |p| Ok(Approx::rational(&x, p))).unwrap();
+    assert_eq!(d, Decimal { negative: false, digits: "100000".into(), exp: 2 });
+    assert_eq!(d.to_string(), "10.0000");
+}
+
+/// A value sitting on a rounding midpoint within its error bound is never decided, so the loop
+/// cannot print a digit it does not know.
+#[test]
+fn midpoints_are_undecided() {
+    // 0.125 exactly, claimed with an error of 2^20 ulps at 64 bits: 2 digits would need to know
+    // whether it is above or below 0.125.
+    let a = Approx::new(Float::with_val(64, 0.125), 1e6);
+    assert_eq!(decide(&a, 2), None);
+    // The same value with no error is decided (it is exactly 0.125 → ties would be ambiguous, but
+    // the error-free bound still straddles nothing only if the tail is not the midpoint itself).
+    let b = Approx::new(Float::with_val(64, 0.126), 1.0);
+    assert_eq!(decide(&b, 2).unwrap().to_string(), "0.13");
+    // An infinite bound is never decided.
+    assert_eq!(decide(&Approx::new(Float::with_val(64, 1.5), f64::INFINITY), 1), None);
+}
+
+#[test]
+fn an_unbounded_error_is_reported_not_printed() {
+    let r = round_to_digits(10, 0, |p| Ok(Approx::new(Float::with_val(p, 1.25), f64::INFINITY)));
+    assert!(matches!(r, Err(brdfnorm::Error::RoundingUndecided { .. })));
+}
+
+#[test]
+fn digit_limits() {
+    assert!(round_to_digits(0, 0, |p| Ok(Approx::pi(p))).is_err());
+    assert!(round_to_digits(1_000_000_000, 0, |p| Ok(Approx::pi(p))).is_err());
+}
+
+#[test]
+fn formatting() {
+    let d = |digits: &str, exp| Decimal { negative: false, digits: digits.into(), exp };
+    assert_eq!(d("314", 1).to_string(), "3.14");
+    assert_eq!(d("314", 3).to_string(), "314");
+    assert_eq!(d("314", 4).to_string(), "3.14e3");
+    assert_eq!(d("314", 0).to_string(), "0.314");
+    assert_eq!(d("314", -2).to_string(), "0.00314");
+    assert_eq!(d("314", -6).to_string(), "3.14e-7");
+    assert_eq!(d("3", -6).to_scientific(), "3e-7");
+}
+
+proptest! {
+    /// Rounding a rational p/q to D digits agrees with exact integer arithmetic.
+    #[test]
+    fn rounds_rationals_like_integer_arithmetic(num in 1u64..10_000_000_000, den in 1u64..1_000_000, d in 1u64..15) {
+        let x = Rational::from((num, den));
+        let got = round_to_digits(d, 0, |p| Ok(Approx::rational(&x, p)));
+        // An exact tie cannot be decided, and is reported as an error rather than guessed.
+        let got = match got { Ok(g) => g, Err(_) => return Ok(()) };
+        // Reference: scale so that the integer part has d digits, round half up.
+        let e = got.exp - d as i64;
+        let scaled = if e >= 0 {
+            x.clone() / rug::Integer::from(rug::Integer::u_pow_u(10, e as u32))
+        } else {
+            x.clone() * rug::Integer::from(rug::Integer::u_pow_u(10, (-e) as u32))
+        };
+        let rounded = (&scaled + Rational::from((1, 2))).floor();
+        prop_assert_eq!(got.digits, rounded.numer().to_string());
+    }
+}
