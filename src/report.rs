@@ -57,7 +57,7 @@ pub fn verify_text(r: &Report) -> String {
     if r.passed() {
         let _ = writeln!(
             s,
-            "all {} checks passed ({}, {} digits) in {:.3} s",
+            "all {} checks passed: {} in the range, digits correctly rounded to {}, in {:.3} s",
             r.checks(),
             r.strength,
             r.digits,

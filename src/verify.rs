@@ -235,7 +235,7 @@ pub fn run_with(
         .collect();
     Report {
         digits: cfg.digits,
-        strength: "exact for each integer n in the range; digits correctly rounded",
+        strength: "exact for each integer n",
         lobes,
     }
 }
