@@ -19,7 +19,9 @@ fn routes<R: Rat>(end: i64) -> usize {
         .map(|&lobe| {
             (0..=end)
                 .into_par_iter()
-                .filter(|&n| closed::energy::<R>(lobe, n).unwrap() == direct::energy::<R>(lobe, n).unwrap())
+                .filter(|&n| {
+                    closed::energy::<R>(lobe, n).unwrap() == direct::energy::<R>(lobe, n).unwrap()
+                })
                 .count()
         })
         .sum()

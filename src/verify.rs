@@ -282,7 +282,10 @@ fn check_one(lobe: Lobe, n: i64, digits: u64, closed_form: ClosedForm<Rational>)
     if a != b {
         fail(Check::Routes, a.to_string(), b.to_string());
     }
-    if let Some(c) = (n <= BINOMIAL_MAX_N).then(|| direct::energy_binomial::<Rational>(lobe, n)).flatten() {
+    if let Some(c) = (n <= BINOMIAL_MAX_N)
+        .then(|| direct::energy_binomial::<Rational>(lobe, n))
+        .flatten()
+    {
         out.checks += 1;
         if c != b {
             fail(Check::Binomial, b.to_string(), c.to_string());

@@ -3,7 +3,10 @@
 use std::process::{Command, Output};
 
 fn brdfnorm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_brdfnorm")).args(args).output().expect("binary runs")
+    Command::new(env!("CARGO_BIN_EXE_brdfnorm"))
+        .args(args)
+        .output()
+        .expect("binary runs")
 }
 
 fn stdout(o: &Output) -> String {
@@ -19,15 +22,34 @@ fn verify_default_passes() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let out = stdout(&o);
     for lobe in ["phong", "phong-brdf", "blinn-phong-brdf", "blinn-phong"] {
-        assert!(out.lines().any(|l| l.starts_with(&format!("{lobe} ")) && l.contains("0..=256")), "{out}");
+        assert!(
+            out.lines()
+                .any(|l| l.starts_with(&format!("{lobe} ")) && l.contains("0..=256")),
+            "{out}"
+        );
     }
-    assert!(out.lines().last().unwrap().starts_with("all 3342 checks passed"), "{out}");
+    assert!(
+        out.lines()
+            .last()
+            .unwrap()
+            .starts_with("all 3342 checks passed"),
+        "{out}"
+    );
     assert!(stderr(&o).is_empty(), "no progress bar when piped");
 }
 
 #[test]
 fn verify_json_is_one_document() {
-    let o = brdfnorm(&["verify", "--lobe", "blinn-phong", "--n", "-3..=3", "--digits", "20", "--json"]);
+    let o = brdfnorm(&[
+        "verify",
+        "--lobe",
+        "blinn-phong",
+        "--n",
+        "-3..=3",
+        "--digits",
+        "20",
+        "--json",
+    ]);
     assert_eq!(o.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["digits"], 20);
@@ -42,9 +64,23 @@ fn factor_outputs() {
     assert_eq!(stdout(&o), "1.7195184827772681117\n");
     let o = brdfnorm(&["factor", "blinn-phong-brdf", "--n", "1", "--exact"]);
     assert_eq!(stdout(&o), "(15/4 − 15/8·√2)/π\n");
-    let o = brdfnorm(&["factor", "blinn-phong-brdf", "--n", "-2", "--exact", "--energy"]);
+    let o = brdfnorm(&[
+        "factor",
+        "blinn-phong-brdf",
+        "--n",
+        "-2",
+        "--exact",
+        "--energy",
+    ]);
     assert_eq!(stdout(&o), "π·(4 − 4·ln 2)\n");
-    let o = brdfnorm(&["factor", "blinn-phong-brdf", "--n", "-1.999999999999", "--digits", "30"]);
+    let o = brdfnorm(&[
+        "factor",
+        "blinn-phong-brdf",
+        "--n",
+        "-1.999999999999",
+        "--digits",
+        "30",
+    ]);
     assert_eq!(stdout(&o), "0.259334333936280432384780324478\n");
     let o = brdfnorm(&["factor", "phong", "--n", "3/2", "--digits", "10"]);
     assert_eq!(stdout(&o), "0.3978873577\n"); // (5/2)/(2π)
@@ -65,18 +101,42 @@ fn help_has_worked_examples() {
 fn bad_input_is_one_line_and_exit_2() {
     let cases: &[(&[&str], &str)] = &[
         (&["factor", "blinn", "--n", "3"], "unknown lobe 'blinn'"),
-        (&["verify", "--lobe", "cook-torrance"], "unknown lobe 'cook-torrance'"),
-        (&["factor", "phong", "--n", "-1"], "phong diverges for n ≤ -1"),
-        (&["factor", "phong-brdf", "--n", "-3", "--exact"], "phong-brdf diverges for n ≤ -2"),
+        (
+            &["verify", "--lobe", "cook-torrance"],
+            "unknown lobe 'cook-torrance'",
+        ),
+        (
+            &["factor", "phong", "--n", "-1"],
+            "phong diverges for n ≤ -1",
+        ),
+        (
+            &["factor", "phong-brdf", "--n", "-3", "--exact"],
+            "phong-brdf diverges for n ≤ -2",
+        ),
         (&["verify", "--n", "10..=0"], "the range 10..=0 is empty"),
-        (&["verify", "--n", "zero..=ten"], "'zero..=ten' is not an exponent range"),
+        (
+            &["verify", "--n", "zero..=ten"],
+            "'zero..=ten' is not an exponent range",
+        ),
         (&["verify", "--digits", "0"], "digits = 0 is out of range"),
-        (&["factor", "phong", "--n", "1", "--digits", "1000000000"], "digits = 1000000000 is out of range"),
+        (
+            &["factor", "phong", "--n", "1", "--digits", "1000000000"],
+            "digits = 1000000000 is out of range",
+        ),
         (&["factor", "phong", "--n", "abc"], "'abc' is not a number"),
         (&["factor", "phong", "--n", "1e400"], "is out of range"),
-        (&["factor", "phong", "--n", "0.5", "--exact"], "not an integer"),
-        (&["factor", "phong", "--n", "5000000", "--exact"], "exact evaluation supports |n| ≤ 1000000"),
-        (&["verify", "--n", "0..=5000000"], "verify supports |n| ≤ 1000000"),
+        (
+            &["factor", "phong", "--n", "0.5", "--exact"],
+            "not an integer",
+        ),
+        (
+            &["factor", "phong", "--n", "5000000", "--exact"],
+            "exact evaluation supports |n| ≤ 1000000",
+        ),
+        (
+            &["verify", "--n", "0..=5000000"],
+            "verify supports |n| ≤ 1000000",
+        ),
         (&["verify", "--digits", "many"], "invalid value 'many'"),
         (&["frobnicate"], "unrecognized subcommand"),
     ];
@@ -87,7 +147,14 @@ fn bad_input_is_one_line_and_exit_2() {
         assert!(err.contains(want), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
         assert!(stdout(&o).is_empty(), "{args:?}");
-        let meaningful: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")).collect();
+        let meaningful: Vec<&str> = err
+            .lines()
+            .filter(|l| {
+                !l.trim().is_empty()
+                    && !l.starts_with("Usage:")
+                    && !l.starts_with("For more information")
+            })
+            .collect();
         assert_eq!(meaningful.len(), 1, "{args:?}: {err}");
     }
 }

@@ -7,11 +7,19 @@ use rug::{Float, Rational};
 #[test]
 fn known_constants() {
     let pi = round_to_digits(50, 0, |p| Ok(Approx::pi(p))).unwrap();
-    assert_eq!(pi.to_string(), "3.1415926535897932384626433832795028841971693993751");
+    assert_eq!(
+        pi.to_string(),
+        "3.1415926535897932384626433832795028841971693993751"
+    );
     let ln2 = round_to_digits(20, 0, |p| Ok(Approx::ln2(p))).unwrap();
     assert_eq!(ln2.to_string(), "0.69314718055994530942");
     // Round half: π to 3 digits is 3.14, to 5 is 3.1416 (…926 rounds up).
-    assert_eq!(round_to_digits(5, 0, |p| Ok(Approx::pi(p))).unwrap().to_string(), "3.1416");
+    assert_eq!(
+        round_to_digits(5, 0, |p| Ok(Approx::pi(p)))
+            .unwrap()
+            .to_string(),
+        "3.1416"
+    );
 }
 
 #[test]
@@ -19,7 +27,14 @@ fn carry_propagates_into_a_new_decade() {
     // 9.9999996 to 6 digits is 10.0000.
     let x = Rational::from((99_999_996, 10_000_000));
     let d = round_to_digits(6, 0, |p| Ok(Approx::rational(&x, p))).unwrap();
-    assert_eq!(d, Decimal { negative: false, digits: "100000".into(), exp: 2 });
+    assert_eq!(
+        d,
+        Decimal {
+            negative: false,
+            digits: "100000".into(),
+            exp: 2
+        }
+    );
     assert_eq!(d.to_string(), "10.0000");
 }
 
@@ -36,12 +51,17 @@ fn midpoints_are_undecided() {
     let b = Approx::new(Float::with_val(64, 0.126), 1.0);
     assert_eq!(decide(&b, 2).unwrap().to_string(), "0.13");
     // An infinite bound is never decided.
-    assert_eq!(decide(&Approx::new(Float::with_val(64, 1.5), f64::INFINITY), 1), None);
+    assert_eq!(
+        decide(&Approx::new(Float::with_val(64, 1.5), f64::INFINITY), 1),
+        None
+    );
 }
 
 #[test]
 fn an_unbounded_error_is_reported_not_printed() {
-    let r = round_to_digits(10, 0, |p| Ok(Approx::new(Float::with_val(p, 1.25), f64::INFINITY)));
+    let r = round_to_digits(10, 0, |p| {
+        Ok(Approx::new(Float::with_val(p, 1.25), f64::INFINITY))
+    });
     assert!(matches!(r, Err(brdfnorm::Error::RoundingUndecided { .. })));
 }
 
@@ -53,7 +73,11 @@ fn digit_limits() {
 
 #[test]
 fn formatting() {
-    let d = |digits: &str, exp| Decimal { negative: false, digits: digits.into(), exp };
+    let d = |digits: &str, exp| Decimal {
+        negative: false,
+        digits: digits.into(),
+        exp,
+    };
     assert_eq!(d("314", 1).to_string(), "3.14");
     assert_eq!(d("314", 3).to_string(), "314");
     assert_eq!(d("314", 4).to_string(), "3.14e3");

@@ -12,30 +12,64 @@ fn r(n: i64, d: i64) -> Rational {
 fn power_rule_values() {
     // ∫₀¹ t^(1/2) dt = 2/3
     let p = HalfPoly::monomial(1, r(1, 1));
-    assert_eq!(p.integrate(Point::Zero, Point::Pow2(0)).unwrap().to_string(), "2/3");
+    assert_eq!(
+        p.integrate(Point::Zero, Point::Pow2(0))
+            .unwrap()
+            .to_string(),
+        "2/3"
+    );
     // ∫_{1/2}^1 u du = 3/8
     let p = HalfPoly::monomial(2, r(1, 1));
-    assert_eq!(p.integrate(Point::Pow2(-1), Point::Pow2(0)).unwrap().to_string(), "3/8");
+    assert_eq!(
+        p.integrate(Point::Pow2(-1), Point::Pow2(0))
+            .unwrap()
+            .to_string(),
+        "3/8"
+    );
     // ∫_{1/2}^1 u^(1/2) du = 2/3 (1 − 2^(−3/2)) = 2/3 − √2/6
     let p = HalfPoly::monomial(1, r(1, 1));
-    assert_eq!(p.integrate(Point::Pow2(-1), Point::Pow2(0)).unwrap().to_string(), "2/3 − 1/6·√2");
+    assert_eq!(
+        p.integrate(Point::Pow2(-1), Point::Pow2(0))
+            .unwrap()
+            .to_string(),
+        "2/3 − 1/6·√2"
+    );
     // ∫_{1/2}^1 du/u = ln 2
     let p = HalfPoly::monomial(-2, r(1, 1));
-    assert_eq!(p.integrate(Point::Pow2(-1), Point::Pow2(0)).unwrap(), WithLn2::ln2());
+    assert_eq!(
+        p.integrate(Point::Pow2(-1), Point::Pow2(0)).unwrap(),
+        WithLn2::ln2()
+    );
     // ∫_{1/2}^1 u^(−2) du = 1
     let p = HalfPoly::monomial(-4, r(1, 1));
-    assert_eq!(p.integrate(Point::Pow2(-1), Point::Pow2(0)).unwrap().to_string(), "1");
+    assert_eq!(
+        p.integrate(Point::Pow2(-1), Point::Pow2(0))
+            .unwrap()
+            .to_string(),
+        "1"
+    );
 }
 
 #[test]
 fn divergence_is_reported_not_computed() {
     let p = HalfPoly::monomial(-2, r(1, 1));
-    assert_eq!(p.integrate(Point::Zero, Point::Pow2(0)), Err(Divergent { twice_exponent: -2 }));
+    assert_eq!(
+        p.integrate(Point::Zero, Point::Pow2(0)),
+        Err(Divergent { twice_exponent: -2 })
+    );
     let p = HalfPoly::monomial(-3, r(1, 1));
-    assert_eq!(p.integrate(Point::Zero, Point::Pow2(0)), Err(Divergent { twice_exponent: -3 }));
+    assert_eq!(
+        p.integrate(Point::Zero, Point::Pow2(0)),
+        Err(Divergent { twice_exponent: -3 })
+    );
     // u^(−1/2) is integrable at 0: ∫₀¹ = 2.
     let p = HalfPoly::monomial(-1, r(1, 1));
-    assert_eq!(p.integrate(Point::Zero, Point::Pow2(0)).unwrap().to_string(), "2");
+    assert_eq!(
+        p.integrate(Point::Zero, Point::Pow2(0))
+            .unwrap()
+            .to_string(),
+        "2"
+    );
 }
 
 #[test]
@@ -43,7 +77,10 @@ fn cancelling_terms_vanish() {
     let mut p = HalfPoly::monomial(4, r(3, 1));
     p.add_term(4, r(-3, 1));
     assert!(p.is_empty());
-    assert_eq!(p.integrate(Point::Zero, Point::Pow2(0)).unwrap(), WithLn2::algebraic(QSqrt2::zero()));
+    assert_eq!(
+        p.integrate(Point::Zero, Point::Pow2(0)).unwrap(),
+        WithLn2::algebraic(QSqrt2::zero())
+    );
 }
 
 proptest! {

@@ -1,7 +1,7 @@
 //! Every check of `verify` can fail: wrong closed forms are substituted into the checking path and
 //! must be rejected with a witness exponent and the two differing values.
 
-use brdfnorm::exact::{QSqrt2, Rat, WithLn2};
+use brdfnorm::exact::{QSqrt2, WithLn2};
 use brdfnorm::lobe::{Energy, Lobe, closed};
 use brdfnorm::verify::{self, Check, Config};
 use rug::Rational;
@@ -12,7 +12,9 @@ fn run(lobes: &[Lobe], start: i64, end: i64, form: closed::ClosedForm<Rational>)
 }
 
 fn energy(x: QSqrt2<Rational>) -> brdfnorm::Result<Energy<Rational>> {
-    Ok(Energy { over_pi: WithLn2::algebraic(x) })
+    Ok(Energy {
+        over_pi: WithLn2::algebraic(x),
+    })
 }
 
 /// The widely quoted F = (n+8)/(8π), i.e. E/π = 8/(n+8): right at n = 0 only.
@@ -20,7 +22,11 @@ fn n_plus_8(lobe: Lobe, n: i64) -> brdfnorm::Result<Energy<Rational>> {
     if lobe != Lobe::BlinnPhongBrdf {
         return closed::energy(lobe, n);
     }
-    energy(QSqrt2::from_i64(8).checked_div(&QSqrt2::from_i64(n + 8)).unwrap())
+    energy(
+        QSqrt2::from_i64(8)
+            .checked_div(&QSqrt2::from_i64(n + 8))
+            .unwrap(),
+    )
 }
 
 /// A sum where the product belongs: 8(n + 2^(−n/2)) / ((n+2) + (n+4)).
@@ -28,7 +34,9 @@ fn sum_for_product(lobe: Lobe, n: i64) -> brdfnorm::Result<Energy<Rational>> {
     if lobe != Lobe::BlinnPhongBrdf || n == -3 {
         return closed::energy(lobe, n);
     }
-    let num = QSqrt2::from_i64(n).add(&QSqrt2::pow2_half(-n)).scale(&Rational::from(8));
+    let num = QSqrt2::from_i64(n)
+        .add(&QSqrt2::pow2_half(-n))
+        .scale(&Rational::from(8));
     energy(num.checked_div(&QSqrt2::from_i64(2 * n + 6)).unwrap())
 }
 
@@ -37,8 +45,13 @@ fn dropped_sign(lobe: Lobe, n: i64) -> brdfnorm::Result<Energy<Rational>> {
     if lobe != Lobe::BlinnPhongBrdf || n == -2 || n == -4 {
         return closed::energy(lobe, n);
     }
-    let num = QSqrt2::from_i64(n).add(&QSqrt2::pow2_half(n)).scale(&Rational::from(8));
-    energy(num.checked_div(&QSqrt2::from_i64((n + 2) * (n + 4))).unwrap())
+    let num = QSqrt2::from_i64(n)
+        .add(&QSqrt2::pow2_half(n))
+        .scale(&Rational::from(8));
+    energy(
+        num.checked_div(&QSqrt2::from_i64((n + 2) * (n + 4)))
+            .unwrap(),
+    )
 }
 
 /// Off-by-one exponent: Phong with (n+2)/(2π) — the modified-Phong factor on the original lobe.
@@ -46,13 +59,19 @@ fn off_by_one(lobe: Lobe, n: i64) -> brdfnorm::Result<Energy<Rational>> {
     if lobe != Lobe::Phong {
         return closed::energy(lobe, n);
     }
-    energy(QSqrt2::from_i64(2).checked_div(&QSqrt2::from_i64(n + 2)).unwrap())
+    energy(
+        QSqrt2::from_i64(2)
+            .checked_div(&QSqrt2::from_i64(n + 2))
+            .unwrap(),
+    )
 }
 
 /// A wrong limit at the exceptional exponent: 4(1 + ln 2) instead of 4(1 − ln 2).
 fn wrong_limit(lobe: Lobe, n: i64) -> brdfnorm::Result<Energy<Rational>> {
     if lobe == Lobe::BlinnPhongBrdf && n == -2 {
-        return Ok(Energy { over_pi: WithLn2::new(QSqrt2::from_i64(4), QSqrt2::from_i64(4)) });
+        return Ok(Energy {
+            over_pi: WithLn2::new(QSqrt2::from_i64(4), QSqrt2::from_i64(4)),
+        });
     }
     closed::energy(lobe, n)
 }
@@ -77,8 +96,20 @@ fn n_plus_8_over_8pi_is_rejected_at_n_1() {
     // n = 0 is the one exponent where (n+8)/(8π) is right: no failure is reported there.
     assert!(r.lobes[0].failures.iter().all(|f| f.n != 0));
     // Every other n fails, on the exact check and on both digit checks.
-    assert_eq!(r.lobes[0].failures.iter().filter(|f| f.check == Check::Routes).count(), 20);
-    assert!(r.lobes[0].failures.iter().any(|f| f.check == Check::FactorDigits && f.n == 1));
+    assert_eq!(
+        r.lobes[0]
+            .failures
+            .iter()
+            .filter(|f| f.check == Check::Routes)
+            .count(),
+        20
+    );
+    assert!(
+        r.lobes[0]
+            .failures
+            .iter()
+            .any(|f| f.check == Check::FactorDigits && f.n == 1)
+    );
 }
 
 #[test]
@@ -103,9 +134,16 @@ fn an_off_by_one_exponent_is_rejected_at_the_first_n() {
     let r = run(&[Lobe::Phong], 3, 6, off_by_one);
     let f = &r.lobes[0].failures[0];
     assert_eq!((f.n, f.check), (3, Check::Routes));
-    assert_eq!((f.expected.as_str(), f.got.as_str()), ("π·(2/5)", "π·(1/2)"));
+    assert_eq!(
+        (f.expected.as_str(), f.got.as_str()),
+        ("π·(2/5)", "π·(1/2)")
+    );
     // The float check fails independently: F digits from the wrong exact value ≠ big-float F.
-    let fd = r.lobes[0].failures.iter().find(|f| f.check == Check::FactorDigits).unwrap();
+    let fd = r.lobes[0]
+        .failures
+        .iter()
+        .find(|f| f.check == Check::FactorDigits)
+        .unwrap();
     assert_eq!(fd.n, 3);
     assert_eq!(fd.expected, "0.795774715459476678844418816863");
     assert_eq!(fd.got, "0.636619772367581343075535053490");
@@ -114,10 +152,17 @@ fn an_off_by_one_exponent_is_rejected_at_the_first_n() {
 #[test]
 fn a_wrong_exceptional_limit_is_rejected_with_its_ln2_values() {
     let r = run(&[Lobe::BlinnPhongBrdf], -4, 0, wrong_limit);
-    assert_eq!(r.lobes[0].failures.len(), 3, "routes, E digits and F digits at n = −2");
+    assert_eq!(
+        r.lobes[0].failures.len(),
+        3,
+        "routes, E digits and F digits at n = −2"
+    );
     let f = &r.lobes[0].failures[0];
     assert_eq!((f.n, f.check), (-2, Check::Routes));
-    assert_eq!((f.expected.as_str(), f.got.as_str()), ("π·(4 + 4·ln 2)", "π·(4 − 4·ln 2)"));
+    assert_eq!(
+        (f.expected.as_str(), f.got.as_str()),
+        ("π·(4 + 4·ln 2)", "π·(4 − 4·ln 2)")
+    );
 }
 
 #[test]
@@ -142,8 +187,14 @@ fn config_rejects_bad_ranges_and_digits() {
     assert!(Config::new(vec![Lobe::Phong], 0, 2_000_000, 50).is_err());
     assert_eq!(verify::parse_range("0..10").unwrap(), (0, 9));
     assert_eq!(verify::parse_range("7").unwrap(), (7, 7));
-    for bad in ["", "a..=b", "1..=", "..=3", "1.5..=3", "0..=99999999999999999999"] {
+    for bad in [
+        "",
+        "a..=b",
+        "1..=",
+        "..=3",
+        "1.5..=3",
+        "0..=99999999999999999999",
+    ] {
         assert!(verify::parse_range(bad).is_err(), "{bad:?}");
     }
-    let _unused: fn(i64) -> Rational = Rational::from_i64;
 }

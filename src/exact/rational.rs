@@ -263,7 +263,15 @@ mod tests {
         assert_eq!(Rational::pow2(-3), Rational::from((1, 8)));
         assert_eq!(BigRational::pow2(5), BigRational::from_i64(32));
         assert_eq!(BigRational::pow2(-5).to_rug(), Rational::pow2(-5));
-        assert!(<BigRational as Rat>::one().checked_div(&<BigRational as Rat>::zero()).is_none());
-        assert!(<Rational as Rat>::one().checked_div(&<Rational as Rat>::zero()).is_none());
+        assert!(
+            <BigRational as Rat>::one()
+                .checked_div(&<BigRational as Rat>::zero())
+                .is_none()
+        );
+        assert!(
+            <Rational as Rat>::one()
+                .checked_div(&<Rational as Rat>::zero())
+                .is_none()
+        );
     }
 }
