@@ -38,11 +38,13 @@
 //! [`lobe`] (the four lobes, two exact routes, stable float evaluation) → [`verify`] → [`report`].
 #![warn(missing_docs)]
 
+pub mod derivation;
 pub mod error;
 pub mod exact;
 pub mod lobe;
 pub mod numeric;
 pub mod report;
+pub mod symbolic;
 pub mod verify;
 
 pub use error::{Error, Result};

@@ -3,6 +3,7 @@
 mod approx;
 mod decimal;
 pub mod precision;
+pub mod quadrature;
 
 pub use approx::Approx;
 pub use decimal::{Decimal, decide, exact_float, round_to_digits};

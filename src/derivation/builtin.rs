@@ -1,0 +1,380 @@
+//! The built-in derivations of MATH.md, performed by the kernel step for step.
+//!
+//! Each step's expression is computed from the previous one by the rule it names — the kernel
+//! differentiates f, integrates g′, evaluates brackets and solves for the integral that
+//! reappears — except the one "common denominator" line of the Blinn-Phong chain, which is
+//! written out as the source note writes it and is checked like any other step.
+
+use rug::Rational;
+
+use super::rules::{
+    bracket_factored, canon_expr, integral_factored, integrate_by_parts, solve_linear,
+};
+use super::{Derivation, Rule, Step};
+use crate::lobe::Lobe;
+use crate::symbolic::{
+    Affine, Atom, Bound, Canon, Closed, Expr, Integrand, OutOfClass, Sides, Var,
+};
+
+fn theta(c: Closed, pows: &[(Atom, Affine)]) -> Integrand {
+    Integrand::monomial(Var::Theta, c, pows)
+}
+fn t(c: Closed, pows: &[(Atom, Affine)]) -> Integrand {
+    Integrand::monomial(Var::T, c, pows)
+}
+fn one() -> Affine {
+    Affine::constant(1)
+}
+fn two_pi() -> Closed {
+    Closed::int(2).mul(&Closed::pi_pow(1))
+}
+fn step(subject: &str, expr: Expr, rule: Rule, note: impl Into<String>) -> Step {
+    Step {
+        subject: subject.into(),
+        defines: None,
+        expr,
+        rule,
+        note: note.into(),
+    }
+}
+
+/// The built-in derivation of a lobe.
+///
+/// # Errors
+/// [`OutOfClass`] only if the kernel cannot perform a step (never for the built-in chains).
+pub fn derivation(lobe: Lobe) -> Result<Derivation, OutOfClass> {
+    let steps = match lobe {
+        Lobe::Phong => phong(Affine::n(), "cos^n θ")?,
+        Lobe::PhongBrdf => phong(Affine::n().add_const(1), "cos^(n+1) θ")?,
+        Lobe::BlinnPhongBrdf => blinn_phong(true)?,
+        Lobe::BlinnPhong => blinn_phong(false)?,
+    };
+    Ok(Derivation { lobe, steps })
+}
+
+/// Derivation 1 of MATH.md with lobe cos^w θ (w = n, or n + 1 for the modified Phong BRDF).
+fn phong(w: Affine, lobe_text: &str) -> Result<Vec<Step>, OutOfClass> {
+    let mut sides = Sides::new();
+    let lobe = theta(Closed::int(1), &[(Atom::Cos, w.clone())]);
+    let sin = theta(Closed::int(1), &[(Atom::Sin, one())]);
+    let integrand = lobe.mul(&sin);
+    let i_n = Expr::Integral {
+        f: integrand.clone(),
+        lo: Bound::Zero,
+        hi: Bound::HalfPi,
+    };
+    let named = Expr::Named("Iₙ".into(), Box::new(i_n.clone()));
+    let mut steps = vec![
+        step(
+            "E",
+            Expr::Hemisphere(lobe.clone()),
+            Rule::Definition,
+            format!("lobe {lobe_text} at L = N (R = N, R·V = cos θ)"),
+        ),
+        step(
+            "E",
+            Expr::Double(integrand.clone()),
+            Rule::SphericalCoordinates,
+            "",
+        ),
+        step(
+            "E",
+            Expr::prod(vec![Expr::c(two_pi()), named.clone()]),
+            Rule::AzimuthIntegral,
+            format!("Iₙ := {i_n}"),
+        ),
+    ];
+    // Iₙ by parts with f = cos^w θ, g′ = sin θ.
+    let (boundary, rest) = integrate_by_parts(&lobe, &sin, &mut sides)?;
+    let ibp = Expr::minus(
+        Expr::Bracket {
+            f: boundary.clone(),
+            lo: Bound::Zero,
+            hi: Bound::HalfPi,
+        },
+        integral_factored(&rest, Bound::Zero, Bound::HalfPi),
+    );
+    let mut first = step(
+        "Iₙ",
+        ibp,
+        Rule::IntegrationByParts,
+        format!(
+            "f = {lobe}, g′ = sin θ: f′ = {}, g = −cos θ",
+            lobe.derivative()?
+        ),
+    );
+    first.defines = Some(i_n.clone());
+    steps.push(first);
+    // The remaining integral is a constant multiple of Iₙ itself.
+    let (c, g) = super::rules::split_constant(&rest);
+    let reappears = g == integrand;
+    let rest_expr = if reappears {
+        Expr::prod(vec![Expr::c(c), named.clone()])
+    } else {
+        integral_factored(&rest, Bound::Zero, Bound::HalfPi)
+    };
+    let at_bounds = boundary
+        .at(Bound::HalfPi, &mut sides)?
+        .sub(&boundary.at(Bound::Zero, &mut sides)?);
+    let linear = Expr::minus(Expr::c(at_bounds), rest_expr);
+    steps.push(step(
+        "Iₙ",
+        linear.clone(),
+        Rule::EvaluateBrackets,
+        "cos^(w+1)(π/2) = 0 needs w + 1 > 0",
+    ));
+    let solved = solve_linear(&linear, "Iₙ", &mut sides)?;
+    steps.push(step(
+        "Iₙ",
+        canon_expr(&solved),
+        Rule::SolveLinear,
+        "Iₙ appears on both sides",
+    ));
+    let e = Canon::closed(two_pi()).mul(&solved);
+    steps.push(step(
+        "E",
+        canon_expr(&e),
+        Rule::SubstituteValue,
+        "E = 2π Iₙ",
+    ));
+    steps.push(reciprocal(&e)?);
+    Ok(steps)
+}
+
+fn reciprocal(e: &Canon) -> Result<Step, OutOfClass> {
+    let f = Canon::closed(Closed::int(1))
+        .div(e)
+        .map_err(|_| OutOfClass("E = 0".into()))?;
+    let mut s = step("F", canon_expr(&f), Rule::Reciprocal, "");
+    s.defines = Some(Expr::Quot(
+        Box::new(Expr::c(Closed::int(1))),
+        Box::new(canon_expr(e)),
+    ));
+    Ok(s)
+}
+
+/// Derivation 2 of MATH.md: Blinn-Phong with (`with_cos`) or without the BRDF's cos θ.
+fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
+    let mut sides = Sides::new();
+    let n = Affine::n();
+    let half_n = n.scale(&Rational::from((1, 2)));
+    let cos_w: Vec<(Atom, Affine)> = if with_cos {
+        vec![(Atom::Cos, one())]
+    } else {
+        vec![]
+    };
+    let mut lobe_atoms = vec![(Atom::CosHalf, n.clone())];
+    lobe_atoms.extend(cos_w.iter().cloned());
+    let lobe = theta(Closed::int(1), &lobe_atoms);
+    let sin = theta(Closed::int(1), &[(Atom::Sin, one())]);
+    let integrand = lobe.mul(&sin);
+    let pi2 = Expr::c(two_pi());
+    let text = if with_cos {
+        "cos^n(θ/2) · cos θ"
+    } else {
+        "cos^n(θ/2)"
+    };
+    let mut steps = vec![
+        step(
+            "E",
+            Expr::Hemisphere(lobe.clone()),
+            Rule::Definition,
+            format!("lobe {text} at L = N: θₕ = θ/2"),
+        ),
+        step(
+            "E",
+            Expr::Double(integrand.clone()),
+            Rule::SphericalCoordinates,
+            "",
+        ),
+        step(
+            "E",
+            Expr::prod(vec![
+                pi2.clone(),
+                Expr::Integral {
+                    f: integrand.clone(),
+                    lo: Bound::Zero,
+                    hi: Bound::HalfPi,
+                },
+            ]),
+            Rule::AzimuthIntegral,
+            "",
+        ),
+    ];
+    let halved = integrand.half_angle();
+    steps.push(step(
+        "E",
+        Expr::prod(vec![
+            pi2.clone(),
+            Expr::Integral {
+                f: halved.clone(),
+                lo: Bound::Zero,
+                hi: Bound::HalfPi,
+            },
+        ]),
+        Rule::HalfAngle,
+        "valid for 0 ≤ θ ≤ π",
+    ));
+    let in_t = halved.substitute_cos()?;
+    steps.push(step(
+        "E",
+        Expr::prod(vec![
+            Expr::c(two_pi().neg()),
+            Expr::Integral {
+                f: in_t.clone(),
+                lo: Bound::One,
+                hi: Bound::Zero,
+            },
+        ]),
+        Rule::Substitution,
+        "θ = 0 ↦ t = 1, θ = π/2 ↦ t = 0",
+    ));
+    steps.push(step(
+        "E",
+        Expr::prod(vec![
+            pi2.clone(),
+            Expr::Integral {
+                f: in_t.clone(),
+                lo: Bound::Zero,
+                hi: Bound::One,
+            },
+        ]),
+        Rule::SwapBounds,
+        "",
+    ));
+    let u = |e: Affine| t(Closed::int(1), &[(Atom::HalfOnePlusT, e)]);
+    let g_prime = u(half_n.clone());
+    if with_cos {
+        // By parts with f = t, g′ = ((1+t)/2)^(n/2).
+        let f = t(Closed::int(1), &[(Atom::T, one())]);
+        let (boundary, rest) = integrate_by_parts(&f, &g_prime, &mut sides)?;
+        let g = g_prime.antiderivative(&mut Sides::new())?;
+        let ibp = Expr::minus(
+            Expr::Bracket {
+                f: boundary.clone(),
+                lo: Bound::Zero,
+                hi: Bound::One,
+            },
+            integral_factored(&rest, Bound::Zero, Bound::One),
+        );
+        steps.push(step(
+            "E",
+            Expr::prod(vec![pi2.clone(), ibp]),
+            Rule::IntegrationByParts,
+            format!("f = t, g′ = {g_prime}: f′ = 1, g = {g}"),
+        ));
+        // Take the common constant 4/(n+2) out of the bracket and the integral.
+        let (cb, bracket) = bracket_factored(&boundary, Bound::Zero, Bound::One);
+        let (_, rest_unit) = super::rules::split_constant(&rest);
+        let front = two_pi().mul(&cb);
+        let factored = Expr::prod(vec![
+            Expr::c(front.clone()),
+            Expr::minus(
+                bracket.clone(),
+                Expr::Integral {
+                    f: rest_unit.clone(),
+                    lo: Bound::Zero,
+                    hi: Bound::One,
+                },
+            ),
+        ]);
+        steps.push(step("E", factored, Rule::FactorConstant, ""));
+        // The remaining integral by the power rule.
+        let anti = rest_unit.antiderivative(&mut sides)?;
+        let (ca, bracket2) = bracket_factored(&anti, Bound::Zero, Bound::One);
+        let powered = Expr::prod(vec![
+            Expr::c(front.clone()),
+            Expr::minus(
+                bracket.clone(),
+                Expr::prod(vec![Expr::c(ca.clone()), bracket2]),
+            ),
+        ]);
+        steps.push(step(
+            "E",
+            powered,
+            Rule::PowerRule,
+            format!("∫ {rest_unit} dt = {anti}"),
+        ));
+        // Brackets.
+        let b1 = boundary
+            .scale(&cb.inv_monomial().expect("unit"))
+            .at(Bound::One, &mut sides)?
+            .sub(
+                &boundary
+                    .scale(&cb.inv_monomial().expect("unit"))
+                    .at(Bound::Zero, &mut sides)?,
+            );
+        let anti_unit = anti.scale(&ca.inv_monomial().expect("unit"));
+        let b2 = anti_unit
+            .at(Bound::One, &mut sides)?
+            .sub(&anti_unit.at(Bound::Zero, &mut sides)?);
+        let evaluated = Expr::prod(vec![
+            Expr::c(front.clone()),
+            Expr::minus(Expr::c(b1), Expr::prod(vec![Expr::c(ca), Expr::c(b2)])),
+        ]);
+        steps.push(step("E", evaluated.clone(), Rule::EvaluateBrackets, ""));
+        // The source note's common-denominator line, 8π((n+4) − 4 + 2^(−n/2))/((n+2)(n+4)).
+        let aff = |k: i64| Expr::c(Closed::affine(&Affine::n().add_const(k)));
+        let written = Expr::Quot(
+            Box::new(Expr::prod(vec![
+                Expr::c(Closed::int(8).mul(&Closed::pi_pow(1))),
+                Expr::Sum(vec![
+                    aff(4),
+                    Expr::c(Closed::int(-4)),
+                    Expr::c(Closed::two_pow(&half_n.scale(&Rational::from(-1)))),
+                ]),
+            ])),
+            Box::new(Expr::prod(vec![aff(2), aff(4)])),
+        );
+        steps.push(step("E", written, Rule::Simplify, "common denominator"));
+    } else {
+        let anti = g_prime.antiderivative(&mut sides)?;
+        let (ca, bracket) = bracket_factored(&anti, Bound::Zero, Bound::One);
+        steps.push(step(
+            "E",
+            Expr::prod(vec![Expr::c(two_pi().mul(&ca)), bracket]),
+            Rule::PowerRule,
+            format!("∫ {g_prime} dt = {anti}"),
+        ));
+        let anti_unit = anti.scale(&ca.inv_monomial().expect("unit"));
+        let b = anti_unit
+            .at(Bound::One, &mut sides)?
+            .sub(&anti_unit.at(Bound::Zero, &mut sides)?);
+        steps.push(step(
+            "E",
+            Expr::prod(vec![Expr::c(two_pi().mul(&ca)), Expr::c(b)]),
+            Rule::EvaluateBrackets,
+            "",
+        ));
+    }
+    let e = steps
+        .last()
+        .expect("steps")
+        .expr
+        .eval_symbolic(&mut sides)?;
+    steps.push(step("E", canon_expr(&e), Rule::Simplify, "canonical form"));
+    steps.push(reciprocal(&e)?);
+    Ok(steps)
+}
+
+/// E(n) as derived, in canonical form (the last E step), for each lobe — computed once.
+pub fn derived_energy(lobe: Lobe) -> &'static Canon {
+    use std::sync::OnceLock;
+    static FORMS: OnceLock<Vec<Canon>> = OnceLock::new();
+    let forms = FORMS.get_or_init(|| {
+        Lobe::ALL
+            .iter()
+            .map(|&l| {
+                let d = derivation(l).expect("built-in derivations stay in the class");
+                d.last("E")
+                    .expect("an E step")
+                    .eval_symbolic(&mut Sides::new())
+                    .expect("in class")
+            })
+            .collect()
+    });
+    &forms[Lobe::ALL
+        .iter()
+        .position(|&l| l == lobe)
+        .expect("one of ALL")]
+}

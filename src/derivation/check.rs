@@ -1,0 +1,393 @@
+//! Checking a chain of steps at MATH.md's three strengths.
+//!
+//! Each step `subject = expr` is compared with the previous expression of the same subject (or
+//! with what the step defines):
+//!
+//! 1. **symbolic** — both sides reduce to canonical constants in n ([`crate::symbolic::Canon`])
+//!    and are equal as functions of n, away from the side conditions collected on the way;
+//! 2. **exact** — for each integer n in a range, both sides evaluate to the same exact number
+//!    (integrals by direct integration); where a side divides by zero or diverges at n the step is
+//!    *not applicable* there, which is reported, not counted as a failure;
+//! 3. **numeric** — at sample real n both sides agree to D digits (integrals by tanh–sinh in their
+//!    own variable).
+//!
+//! A step holds when no strength refutes it; its strength is the strongest that confirmed it. A
+//! failing step carries a witness n with both sides' values.
+
+use rayon::prelude::*;
+use rug::{Float, Rational};
+use serde::Serialize;
+
+use super::{Derivation, Rule};
+use crate::numeric::precision::BITS_PER_DIGIT;
+use crate::symbolic::side::minus;
+use crate::symbolic::{Canon, ExactVal, Expr, NotApplicable, OutOfClass, Sides};
+
+/// Where the checks are made.
+#[derive(Clone, Debug)]
+pub struct CheckConfig {
+    /// Integer exponents for the exact check (inclusive).
+    pub exact: (i64, i64),
+    /// Real exponents for the numeric check.
+    pub points: Vec<Rational>,
+    /// Digits to which the numeric check compares.
+    pub digits: u64,
+}
+
+impl Default for CheckConfig {
+    fn default() -> Self {
+        let q = |p: i64, d: i64| Rational::from((p, d));
+        CheckConfig {
+            exact: (-8, 64),
+            points: vec![q(1, 2), q(7, 3), q(37, 4), q(-5, 2), q(-13, 3)],
+            digits: 30,
+        }
+    }
+}
+
+/// The strength of a verdict (MATH.md, "What checked means").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Strength {
+    /// No check could be made.
+    Unchecked,
+    /// Agreement to D digits at sample real n.
+    Numeric,
+    /// Exact equality for each integer n in the range.
+    Exact,
+    /// Equality of canonical forms for all n outside the side conditions.
+    Symbolic,
+}
+
+/// A witness that a step is false.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Witness {
+    /// The exponent.
+    pub n: String,
+    /// The left side's value there.
+    pub lhs: String,
+    /// The right side's value there.
+    pub rhs: String,
+}
+
+/// The verdict on one step.
+#[derive(Clone, Debug, Serialize)]
+pub struct StepReport {
+    /// 1-based step number.
+    pub number: usize,
+    /// The subject.
+    pub subject: String,
+    /// The step's right-hand side, as text.
+    pub expr: String,
+    /// The rule.
+    pub rule: Rule,
+    /// The rule's parameters.
+    pub note: String,
+    /// Side conditions, as text (`n ≠ −2, −4`).
+    pub sides: String,
+    /// Excluded exponents.
+    pub excluded: Vec<String>,
+    /// The convergence bound L of "n > L".
+    pub lower_bound: Option<String>,
+    /// Symbolic result: `proved`, `refuted`, or why it could not be decided.
+    pub symbolic: String,
+    /// Integers checked exactly.
+    pub exact_checked: u64,
+    /// Integers in the range where a side divides by zero or diverges.
+    pub not_applicable: Vec<i64>,
+    /// Real points checked numerically.
+    pub numeric_checked: u64,
+    /// Whether the step holds.
+    pub holds: bool,
+    /// The strongest confirming check.
+    pub strength: Strength,
+    /// A witness n for a false step.
+    pub witness: Option<Witness>,
+    /// The exact value of the right side at the requested n (`derive --n`).
+    pub value_at: Option<String>,
+}
+
+impl StepReport {
+    /// `proved for all n except n ∈ {−2, −4}` and the like.
+    pub fn verdict(&self) -> String {
+        if !self.holds {
+            return match &self.witness {
+                Some(w) => format!(
+                    "FALSE: at n = {} the left side is {} but the right side is {}",
+                    w.n, w.lhs, w.rhs
+                ),
+                None => "FALSE: the two sides differ as functions of n".into(),
+            };
+        }
+        match self.strength {
+            Strength::Symbolic => {
+                let domain = match &self.lower_bound {
+                    Some(l) => format!("all n > {l}"),
+                    None => "all n".into(),
+                };
+                if self.excluded.is_empty() {
+                    format!("proved for {domain}")
+                } else {
+                    format!(
+                        "proved for {domain} except n ∈ {{{}}}",
+                        self.excluded.join(", ")
+                    )
+                }
+            }
+            Strength::Exact => format!(
+                "exact for {} integers n (symbolic: {})",
+                self.exact_checked, self.symbolic
+            ),
+            Strength::Numeric => format!(
+                "numeric at {} real n (symbolic: {})",
+                self.numeric_checked, self.symbolic
+            ),
+            Strength::Unchecked => "definition".into(),
+        }
+    }
+}
+
+/// The verdict on a chain.
+#[derive(Clone, Debug, Serialize)]
+pub struct ChainReport {
+    /// The lobe.
+    pub lobe: crate::lobe::Lobe,
+    /// Per step.
+    pub steps: Vec<StepReport>,
+    /// Whether every step holds.
+    pub holds: bool,
+    /// The first false step (1-based).
+    pub first_failure: Option<usize>,
+    /// The derived factor F(n), as text.
+    pub factor: Option<String>,
+}
+
+impl ChainReport {
+    /// For `verify`'s symbolic column: `all n except −2, −4`, `all n > −1`, or `FAILED at step k`.
+    pub fn symbolic_summary(&self) -> String {
+        if let Some(k) = self.first_failure {
+            return format!("FAILED at step {k}");
+        }
+        if self
+            .steps
+            .iter()
+            .any(|s| s.strength != Strength::Symbolic && s.strength != Strength::Unchecked)
+        {
+            return "not all steps symbolic".into();
+        }
+        let mut ex: Vec<String> = self.steps.iter().flat_map(|s| s.excluded.clone()).collect();
+        ex.sort();
+        ex.dedup();
+        let lb = self
+            .steps
+            .iter()
+            .filter_map(|s| s.lower_bound.clone())
+            .next();
+        // An excluded exponent at or below the convergence bound is already outside the domain.
+        let parse = |x: &str| x.replace('−', "-").parse::<Rational>().ok();
+        if let Some(l) = lb.as_deref().and_then(parse) {
+            ex.retain(|x| parse(x).is_some_and(|v| v > l));
+        }
+        let domain = lb.map_or("all n".to_string(), |l| format!("all n > {l}"));
+        if ex.is_empty() {
+            domain
+        } else {
+            format!("{domain} except {}", ex.join(", "))
+        }
+    }
+}
+
+/// An expression's values at every strength.
+struct Vals {
+    sym: Result<Canon, OutOfClass>,
+    sides: Sides,
+    exact: Vec<Result<ExactVal, NotApplicable>>,
+    numeric: Vec<Result<Float, NotApplicable>>,
+}
+
+fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
+    let mut sides = Sides::new();
+    let sym = e.eval_symbolic(&mut sides);
+    let exact = (cfg.exact.0..=cfg.exact.1)
+        .map(|n| e.eval_exact(n))
+        .collect();
+    // Quadrature outside the convergence domain cannot converge and costs the most: skip it.
+    let numeric = cfg
+        .points
+        .iter()
+        .map(|p| {
+            if sym.is_err() || sides.allows(p) {
+                e.eval_numeric(p, prec)
+            } else {
+                Err(NotApplicable::Diverges(p.to_string()))
+            }
+        })
+        .collect();
+    Vals {
+        sym,
+        sides,
+        exact,
+        numeric,
+    }
+}
+
+/// Checks every step of a derivation; `value_at` adds each step's exact value at that n.
+pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainReport {
+    let prec = ((cfg.digits + 20) as f64 * BITS_PER_DIGIT) as u32;
+    // Values of every right side and every `defines`, in parallel.
+    let exprs: Vec<&Expr> = d
+        .steps
+        .iter()
+        .flat_map(|s| std::iter::once(&s.expr).chain(s.defines.as_ref()))
+        .collect();
+    let vals: Vec<Vals> = exprs.par_iter().map(|e| values(e, cfg, prec)).collect();
+    let mut idx = 0;
+    let mut last: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    let mut steps = Vec::new();
+    for (i, s) in d.steps.iter().enumerate() {
+        let rhs_i = idx;
+        idx += 1;
+        let lhs_i = if s.defines.is_some() {
+            idx += 1;
+            Some(idx - 1)
+        } else {
+            last.get(s.subject.as_str()).copied()
+        };
+        last.insert(&s.subject, rhs_i);
+        let mut rep = StepReport {
+            number: i + 1,
+            subject: s.subject.clone(),
+            expr: s.expr.to_string(),
+            rule: s.rule,
+            note: s.note.clone(),
+            sides: String::new(),
+            excluded: Vec::new(),
+            lower_bound: None,
+            symbolic: "definition".into(),
+            exact_checked: 0,
+            not_applicable: Vec::new(),
+            numeric_checked: 0,
+            holds: true,
+            strength: Strength::Unchecked,
+            witness: None,
+            value_at: value_at.map(|n| {
+                match (
+                    d.lobe.check_domain(&Rational::from(n)),
+                    s.expr.eval_exact(n),
+                ) {
+                    (Err(e), _) => format!("not applicable: {e}"),
+                    (Ok(()), Ok(v)) => v.to_string(),
+                    (Ok(()), Err(e)) => format!("not applicable: {e}"),
+                }
+            }),
+        };
+        let rhs = &vals[rhs_i];
+        let Some(lhs_i) = lhs_i else {
+            if s.rule != Rule::Definition {
+                rep.holds = false;
+                rep.symbolic = format!("{} is used before it is defined", s.subject);
+            }
+            steps.push(rep);
+            continue;
+        };
+        let lhs = &vals[lhs_i];
+        compare(&mut rep, lhs, rhs, cfg);
+        steps.push(rep);
+    }
+    let first_failure = steps.iter().find(|s| !s.holds).map(|s| s.number);
+    let factor = d.last("F").map(|e| e.to_string());
+    ChainReport {
+        lobe: d.lobe,
+        holds: first_failure.is_none(),
+        first_failure,
+        steps,
+        factor,
+    }
+}
+
+fn compare(rep: &mut StepReport, lhs: &Vals, rhs: &Vals, cfg: &CheckConfig) {
+    let mut sides = lhs.sides.clone();
+    sides.extend(&rhs.sides);
+    rep.sides = sides.to_string();
+    rep.excluded = sides.excluded().iter().rev().map(minus).collect();
+    rep.lower_bound = sides.lower_bound().map(|l| minus(&l));
+    let symbolic_ok = match (&lhs.sym, &rhs.sym) {
+        (Ok(a), Ok(b)) => {
+            let same = a.same(b);
+            rep.symbolic = if same {
+                "proved".into()
+            } else {
+                "refuted".into()
+            };
+            Some(same)
+        }
+        (Err(e), _) | (_, Err(e)) => {
+            rep.symbolic = format!("not decided ({})", e.0);
+            None
+        }
+    };
+    // Exact, nearest n to 0 first so that the witness is the simplest one.
+    let (lo, hi) = cfg.exact;
+    let mut order: Vec<i64> = (lo..=hi).collect();
+    order.sort_by_key(|n| (n.unsigned_abs(), *n < 0));
+    for n in order {
+        let k = (n - lo) as usize;
+        match (&lhs.exact[k], &rhs.exact[k]) {
+            (Ok(a), Ok(b)) => {
+                rep.exact_checked += 1;
+                if a != b && rep.witness.is_none() {
+                    rep.witness = Some(Witness {
+                        n: n.to_string(),
+                        lhs: a.to_string(),
+                        rhs: b.to_string(),
+                    });
+                }
+            }
+            _ => {
+                if sides.admits(&Rational::from(n)) {
+                    rep.not_applicable.push(n);
+                }
+            }
+        }
+    }
+    rep.not_applicable.sort();
+    let exact_failed = rep.witness.is_some();
+    let tol = Float::with_val(64, 10).pow(-(cfg.digits as i32));
+    let mut numeric_failed = false;
+    for (k, p) in cfg.points.iter().enumerate() {
+        if !sides.allows(p) {
+            continue;
+        }
+        if let (Ok(a), Ok(b)) = (&lhs.numeric[k], &rhs.numeric[k]) {
+            rep.numeric_checked += 1;
+            let scale =
+                Float::with_val(a.prec(), a.abs_ref()).max(&Float::with_val(a.prec(), b.abs_ref()));
+            let diff = Float::with_val(a.prec(), a - b).abs();
+            if diff > Float::with_val(a.prec(), &scale * &tol) {
+                numeric_failed = true;
+                if rep.witness.is_none() {
+                    let show = |x: &Float| x.to_string_radix(10, Some(cfg.digits as usize));
+                    rep.witness = Some(Witness {
+                        n: p.to_string(),
+                        lhs: show(a),
+                        rhs: show(b),
+                    });
+                }
+            }
+        }
+    }
+    rep.holds = symbolic_ok != Some(false) && !exact_failed && !numeric_failed;
+    rep.strength = if !rep.holds {
+        Strength::Unchecked
+    } else if symbolic_ok == Some(true) {
+        Strength::Symbolic
+    } else if rep.exact_checked > 0 {
+        Strength::Exact
+    } else if rep.numeric_checked > 0 {
+        Strength::Numeric
+    } else {
+        Strength::Unchecked
+    };
+}
+
+use rug::ops::Pow;

@@ -1,0 +1,155 @@
+//! Tanh–sinh (double exponential) quadrature at arbitrary precision: the numeric witness for
+//! integrals, evaluated in the integral's own variable.
+//!
+//! ∫ₐᵇ f = Σ_k h·wₖ·f(xₖ) with xₖ = a + (b−a)/(1 + e^(−2uₖ)), uₖ = (π/2)·sinh(kh),
+//! wₖ = (b−a)·(π/2)·cosh(kh)/(2 cosh²uₖ). The step h halves until two levels agree to the target;
+//! endpoint singularities of the kind cos^(n)θ at θ = π/2 (n > −1) are handled by the doubly
+//! exponential decay of the weights. This is numeric evidence, without a rigorous error bound.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+
+use rug::Float;
+use rug::float::Constant;
+
+/// The result of a quadrature.
+#[derive(Clone, Debug)]
+pub struct Quadrature {
+    /// The estimate.
+    pub value: Float,
+    /// |last level − previous level|, an estimate of the error.
+    pub error: Float,
+    /// Integrand evaluations.
+    pub evaluations: u64,
+    /// Whether two levels agreed to the requested relative tolerance.
+    pub converged: bool,
+}
+
+/// Nodes on [0, 1] for one level: (s, w) with x = a + (b − a)·s, weight (b − a)·w·h.
+type Level = Vec<(Float, Float)>;
+
+thread_local! {
+    /// Nodes per precision and level: a sweep over exponents reuses them.
+    static NODES: RefCell<HashMap<u32, Vec<Level>>> = RefCell::new(HashMap::new());
+}
+
+fn level_nodes(prec: u32, level: u32) -> Level {
+    let half_pi = Float::with_val(prec, Constant::Pi) / 2u32;
+    let tiny = Float::with_val(prec, 1) >> (prec + 8);
+    let h = Float::with_val(prec, 1) >> level;
+    let (start, step) = if level == 0 { (0i64, 1) } else { (1, 2) };
+    let mut out = Vec::new();
+    let mut k = start;
+    loop {
+        let t = Float::with_val(prec, &h * k);
+        let mut any = false;
+        for tt in [t.clone(), Float::with_val(prec, -&t)] {
+            if k == 0 && tt.is_sign_negative() {
+                continue;
+            }
+            let u = Float::with_val(prec, tt.sinh_ref()) * &half_pi;
+            let e = Float::with_val(prec, -Float::with_val(prec, &u * 2u32)).exp();
+            let s = Float::with_val(prec, 1) / (Float::with_val(prec, 1) + &e);
+            let ch = Float::with_val(prec, u.cosh_ref());
+            let w = Float::with_val(prec, tt.cosh_ref()) * &half_pi
+                / (Float::with_val(prec, &ch * &ch) * 2u32);
+            if w > tiny && s.cmp0().is_some_and(|o| o.is_gt()) && s < 1 {
+                any = true;
+                out.push((s, w));
+            }
+        }
+        if (!any && k > 0) || k > 1 << 20 {
+            break;
+        }
+        k += step;
+    }
+    out
+}
+
+/// ∫ₐᵇ f(x) dx at `prec` bits, aiming at relative accuracy 2^(−target_bits).
+pub fn tanh_sinh(
+    f: &dyn Fn(&Float) -> Float,
+    a: &Float,
+    b: &Float,
+    prec: u32,
+    target_bits: u32,
+) -> Quadrature {
+    const MAX_LEVEL: u32 = 12;
+    let width = Float::with_val(prec, b - a);
+    let mut evaluations = 0u64;
+    let mut sum = Float::with_val(prec, 0);
+    let mut prev: Option<Float> = None;
+    for level in 0..=MAX_LEVEL {
+        let nodes = NODES.with(|c| {
+            let mut c = c.borrow_mut();
+            let levels = c.entry(prec).or_default();
+            while levels.len() <= level as usize {
+                let l = levels.len() as u32;
+                levels.push(level_nodes(prec, l));
+            }
+            levels[level as usize].clone()
+        });
+        for (s, w) in &nodes {
+            let x = Float::with_val(prec, &width * s) + a;
+            evaluations += 1;
+            sum += f(&x) * w;
+        }
+        let estimate = Float::with_val(prec, &sum * &width) >> level;
+        if let Some(p) = &prev {
+            let diff = Float::with_val(prec, &estimate - p).abs();
+            let scale = Float::with_val(prec, estimate.abs_ref()) >> target_bits;
+            if level >= 3 && diff <= scale {
+                return Quadrature {
+                    value: estimate,
+                    error: diff,
+                    evaluations,
+                    converged: true,
+                };
+            }
+            if level == MAX_LEVEL {
+                return Quadrature {
+                    value: estimate,
+                    error: diff,
+                    evaluations,
+                    converged: false,
+                };
+            }
+        }
+        prev = Some(estimate);
+    }
+    unreachable!("the level loop returns")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn integrates_smooth_and_endpoint_singular_functions() {
+        let prec = 200;
+        let zero = Float::with_val(prec, 0);
+        let one = Float::with_val(prec, 1);
+        // ∫₀¹ x³ = 1/4
+        let q = tanh_sinh(
+            &|x: &Float| Float::with_val(prec, x * x) * x,
+            &zero,
+            &one,
+            prec,
+            150,
+        );
+        assert!(q.converged);
+        assert!((q.value - Float::with_val(prec, 0.25)).abs() < Float::with_val(prec, 1) >> 140);
+        // ∫₀¹ x^(−1/2) = 2
+        let q = tanh_sinh(
+            &|x: &Float| Float::with_val(prec, x.recip_sqrt_ref()),
+            &zero,
+            &one,
+            prec,
+            120,
+        );
+        assert!(
+            (q.value - Float::with_val(prec, 2)).abs() < Float::with_val(prec, 1) >> 100,
+            "singular endpoint"
+        );
+    }
+}
