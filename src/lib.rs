@@ -74,7 +74,7 @@ pub enum Quantity {
 pub fn digits(lobe: Lobe, quantity: Quantity, n: &Exponent, digits: u64) -> Result<Decimal> {
     numeric::precision::check_digits(digits)?;
     if let Ok(k) = n.exact_integer() {
-        let e = lobe::closed::energy::<Rational>(lobe, k)?;
+        let e = derivation::builtin::energy::<Rational>(lobe, k)?;
         let f = e.factor();
         let v = match quantity {
             Quantity::Energy => ExactValue::Energy(&e),

@@ -46,6 +46,30 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Derive a lobe's closed form step by step with the symbolic kernel, checking every step
+    /// symbolically for all n, exactly for each integer n in a range, and numerically at real n.
+    #[command(
+        after_help = "Examples:\n  brdfnorm derive blinn-phong-brdf\n  brdfnorm derive phong --n 5            # each step's exact value at n = 5\n  brdfnorm derive blinn-phong --n -2      # ln 2 at the exceptional exponent\n  brdfnorm derive blinn-phong-brdf --format latex > bp.tex\n\nExit status: 0 every step holds, 1 a step is false, 2 bad input."
+    )]
+    Derive {
+        /// The lobe: phong, phong-brdf, blinn-phong-brdf or blinn-phong.
+        #[arg(value_parser = parse_lobe)]
+        lobe: Lobe,
+        /// Output format: text, markdown, latex or json.
+        #[arg(long, default_value = "text", value_parser = ["text", "markdown", "latex", "json"])]
+        format: String,
+        /// Also show each step's exact value at this integer n.
+        #[arg(long, allow_hyphen_values = true)]
+        n: Option<String>,
+        /// Integer range of the exact check.
+        #[arg(
+            long = "exact",
+            value_name = "A..=B",
+            default_value = "-8..=64",
+            allow_hyphen_values = true
+        )]
+        exact: String,
+    },
     /// Print the normalization factor F(n) (or the energy E(n)) correctly rounded, or exactly.
     #[command(
         after_help = "Examples:\n  brdfnorm factor blinn-phong-brdf --n 37\n  brdfnorm factor blinn-phong-brdf --n 1 --exact      # (15/4 − 15/8·√2)/π\n  brdfnorm factor blinn-phong --n -2 --exact          # 1/(π·(4·ln 2))\n  brdfnorm factor blinn-phong-brdf --n -1.999999999999 --digits 40\n\nn is read exactly as typed (a decimal or a fraction is a rational, never rounded through f64)."
@@ -116,6 +140,39 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
             };
             print_out(&out);
             Ok(if report.passed() { 0 } else { 1 })
+        }
+        Command::Derive {
+            lobe,
+            format,
+            n,
+            exact,
+        } => {
+            let at = n
+                .map(|s| s.parse::<Exponent>().and_then(|e| e.exact_integer()))
+                .transpose()?;
+            let range = verify::parse_range(&exact)?;
+            if range.0.unsigned_abs().max(range.1.unsigned_abs()) > 10_000 {
+                return Err(brdfnorm::Error::ExponentOutOfRange {
+                    n: exact,
+                    what: "derive --exact",
+                    max: 10_000,
+                });
+            }
+            let d = brdfnorm::derivation::builtin::derivation(lobe)
+                .map_err(|e| brdfnorm::Error::BadRange(e.to_string()))?;
+            let cfg = brdfnorm::derivation::check::CheckConfig {
+                exact: range,
+                ..Default::default()
+            };
+            let r = brdfnorm::derivation::check::check(&d, &cfg, at);
+            let out = match format.as_str() {
+                "json" => serde_json::to_string_pretty(&r).expect("report serializes") + "\n",
+                "markdown" => report::derive_markdown(&r, range, at),
+                "latex" => report::derive_latex(&r, range),
+                _ => report::derive_text(&r, range, at),
+            };
+            print_out(&out);
+            Ok(if r.holds { 0 } else { 1 })
         }
         Command::Factor {
             lobe,

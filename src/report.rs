@@ -2,6 +2,8 @@
 
 use std::fmt::Write;
 
+use crate::derivation::check::{ChainReport, StepReport, Strength};
+use crate::symbolic::expr::to_latex;
 use crate::verify::{Check, Report};
 
 /// How many failures per lobe the text table lists.
@@ -9,7 +11,7 @@ pub const MAX_LISTED_FAILURES: usize = 5;
 
 fn check_name(c: Check) -> &'static str {
     match c {
-        Check::Routes => "closed form = direct integration",
+        Check::Routes => "derived closed form = direct integration",
         Check::Binomial => "binomial expansion = direct integration",
         Check::Divergence => "both routes agree on divergence",
         Check::EnergyDigits => "E digits: exact = big-float",
@@ -22,20 +24,21 @@ pub fn verify_text(r: &Report) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{:<18} {:>15} {:>8} {:>8} {:>7} {:>8} {:>9}",
+        "{:<18} {:>13} {:>7} {:>7} {:>7} {:>6} {:>9}  symbolic (derivation)",
         "lobe", "n", "skipped", "checks", "passed", "failed", "time"
     );
     for l in &r.lobes {
         let _ = writeln!(
             s,
-            "{:<18} {:>15} {:>8} {:>8} {:>7} {:>8} {:>7.3} s",
+            "{:<18} {:>13} {:>7} {:>7} {:>7} {:>6} {:>7.3} s  {}",
             l.lobe.name(),
             format!("{}..={}", l.start, l.end),
             l.skipped,
             l.checks,
             l.passed,
             l.failures.len(),
-            l.seconds
+            l.seconds,
+            l.symbolic
         );
     }
     for l in &r.lobes {
@@ -57,7 +60,7 @@ pub fn verify_text(r: &Report) -> String {
     if r.passed() {
         let _ = writeln!(
             s,
-            "all {} checks passed: {} in the range, digits correctly rounded to {}, in {:.3} s",
+            "all {} checks passed: derivations symbolic (column), routes {} in the range, digits correctly rounded to {}, in {:.3} s",
             r.checks(),
             r.strength,
             r.digits,
@@ -73,4 +76,181 @@ pub fn verify_text(r: &Report) -> String {
         );
     }
     s
+}
+
+fn checks_line(st: &StepReport, exact_range: (i64, i64)) -> String {
+    let mut parts = vec![st.verdict()];
+    if st.exact_checked > 0 || !st.not_applicable.is_empty() {
+        let mut e = format!(
+            "exact at {} integers in {}..={}",
+            st.exact_checked, exact_range.0, exact_range.1
+        );
+        if !st.not_applicable.is_empty() {
+            let list: Vec<String> = st.not_applicable.iter().map(i64::to_string).collect();
+            e.push_str(&format!(" (not applicable at {})", list.join(", ")));
+        }
+        parts.push(e);
+    }
+    if st.numeric_checked > 0 {
+        parts.push(format!("numeric at {} real n", st.numeric_checked));
+    }
+    parts.join("; ")
+}
+
+fn mark(st: &StepReport) -> &'static str {
+    match (st.holds, st.strength) {
+        (false, _) => "✗",
+        (true, Strength::Unchecked) => " ",
+        _ => "✓",
+    }
+}
+
+/// `derive` as plain text: one step per line, then its rule and verdict.
+pub fn derive_text(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{}: energy E(n) at L = N and normalization factor F(n) = 1/E(n)\n",
+        r.lobe
+    );
+    let mut prev_subject = "";
+    for st in &r.steps {
+        let lhs = if st.subject == prev_subject {
+            " ".repeat(st.subject.chars().count())
+        } else {
+            st.subject.clone()
+        };
+        prev_subject = &st.subject;
+        let _ = writeln!(s, "{:>2} {} {lhs} = {}", st.number, mark(st), st.expr);
+        let rule = if st.note.is_empty() {
+            st.rule.describe().to_string()
+        } else {
+            format!("{}: {}", st.rule.describe(), st.note)
+        };
+        let _ = writeln!(s, "       {rule}");
+        let _ = writeln!(s, "       {}", checks_line(st, exact_range));
+        if let (Some(n), Some(v)) = (at, &st.value_at) {
+            let _ = writeln!(s, "       at n = {n}: {v}");
+        }
+    }
+    match (r.first_failure, &r.factor) {
+        (Some(k), _) => {
+            let st = &r.steps[k - 1];
+            let _ = writeln!(
+                s,
+                "\nerror: step {k} is false ({}): {}",
+                st.rule.describe(),
+                st.verdict()
+            );
+        }
+        (None, Some(f)) => {
+            let _ = writeln!(s, "\nF(n) = {f}    ({})", r.symbolic_summary());
+        }
+        (None, None) => {}
+    }
+    s
+}
+
+/// `derive` as Markdown with GitHub math (`$…$`).
+pub fn derive_markdown(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# Derivation: `{}`\n", r.lobe);
+    let _ = writeln!(s, "| # | step | rule | verification |");
+    let _ = writeln!(s, "|---|---|---|---|");
+    for st in &r.steps {
+        let math = format!("{} = {}", st.subject, st.expr);
+        let mut check = checks_line(st, exact_range).replace('|', "\\|");
+        if let (Some(n), Some(v)) = (at, &st.value_at) {
+            check.push_str(&format!("; at n = {n}: {v}"));
+        }
+        let rule = if st.note.is_empty() {
+            st.rule.describe().to_string()
+        } else {
+            format!("{} ({})", st.rule.describe(), st.note)
+        };
+        let _ = writeln!(
+            s,
+            "| {} | ${}$ | {} | {} {} |",
+            st.number,
+            to_latex(&math),
+            rule.replace('|', "\\|"),
+            mark(st),
+            check
+        );
+    }
+    if let Some(f) = &r.factor {
+        let _ = writeln!(
+            s,
+            "\n$$F(n) = {}$$\n\n{}",
+            to_latex(f),
+            r.symbolic_summary()
+        );
+    }
+    s
+}
+
+/// `derive` as a standalone LaTeX document.
+pub fn derive_latex(r: &ChainReport, exact_range: (i64, i64)) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\\documentclass{{article}}\n\\usepackage{{amsmath,amssymb}}\n\\begin{{document}}"
+    );
+    let _ = writeln!(s, "\\section*{{Derivation: \\texttt{{{}}}}}", r.lobe);
+    let _ = writeln!(s, "\\begin{{align*}}");
+    let mut prev = "";
+    for st in &r.steps {
+        let lhs = if st.subject == prev {
+            String::new()
+        } else {
+            to_latex(&st.subject)
+        };
+        prev = &st.subject;
+        let _ = writeln!(
+            s,
+            "{lhs} &= {} && \\text{{({}) {}}} \\\\",
+            to_latex(&st.expr),
+            st.number,
+            latex_text(&format!(
+                "{} -- {}",
+                st.rule.describe(),
+                checks_line(st, exact_range)
+            ))
+        );
+    }
+    let _ = writeln!(s, "\\end{{align*}}");
+    if let Some(f) = &r.factor {
+        let _ = writeln!(s, "\\[ F(n) = {} \\]", to_latex(f));
+    }
+    let _ = writeln!(s, "\\end{{document}}");
+    s
+}
+
+/// Text-mode LaTeX: math symbols inside `$…$`, specials escaped.
+fn latex_text(t: &str) -> String {
+    let mut out = String::new();
+    for ch in t.chars() {
+        match ch {
+            '&' | '%' | '#' | '_' | '{' | '}' => {
+                out.push('\\');
+                out.push(ch);
+            }
+            'π' | 'θ' | 'φ' | 'ω' | '≠' | '∫' | '√' | '·' | '−' | '∈' | 'Ω' | '′' | '²' | 'ₙ'
+            | 'ₕ' | '↦' | '≤' | '>' | '<' | '^' => {
+                let m = match ch {
+                    '∈' => "\\in ".to_string(),
+                    '′' => "'".to_string(),
+                    'ₙ' => "_n".to_string(),
+                    'ₕ' => "_h".to_string(),
+                    '↦' => "\\mapsto ".to_string(),
+                    '≤' => "\\le ".to_string(),
+                    '^' => "\\hat{}".to_string(),
+                    other => to_latex(&other.to_string()),
+                };
+                out.push_str(&format!("${m}$"));
+            }
+            other => out.push(other),
+        }
+    }
+    out
 }

@@ -3,7 +3,10 @@
 //!
 //! Checks per (lobe, n) in the lobe's domain:
 //!
-//! 1. **routes** — route (a), the closed form ([`crate::lobe::closed`]), equals route (b), direct
+//! 0. **symbolic** — the lobe's built-in derivation ([`crate::derivation::builtin`]) holds step by
+//!    step for all n outside its side conditions (reported as a column, e.g. "all n except −2, −4");
+//! 1. **routes** — route (a), the derived closed form evaluated exactly
+//!    ([`crate::derivation::builtin::energy`]), equals route (b), direct
 //!    integration ([`crate::lobe::direct`]), as exact numbers in Q(√2)(+ ln 2);
 //! 2. **binomial** — for even 0 ≤ n ≤ [`BINOMIAL_MAX_N`] on the Blinn-Phong lobes, a third exact
 //!    route (binomial expansion in t) equals route (b);
@@ -20,8 +23,9 @@ use rayon::prelude::*;
 use rug::Rational;
 use serde::Serialize;
 
+use crate::derivation::{builtin, check};
 use crate::error::{Error, Result};
-use crate::lobe::closed::{self, ClosedForm};
+use crate::lobe::closed::ClosedForm;
 use crate::lobe::float::{ExactValue, energy_approx, exact_approx, factor_approx};
 use crate::lobe::{Energy, Lobe, MAX_EXACT_N, direct};
 use crate::numeric::{Decimal, round_to_digits};
@@ -159,6 +163,8 @@ pub struct LobeReport {
     pub passed: u64,
     /// Failures, by increasing n (all of them; printing may truncate).
     pub failures: Vec<Failure>,
+    /// The symbolic verdict on the lobe's derivation: `all n except −2, −4`, `all n > −1`.
+    pub symbolic: String,
     /// Wall time for this lobe, seconds (not part of any golden output).
     pub seconds: f64,
 }
@@ -191,7 +197,11 @@ impl Report {
 
 /// Runs the checks with the built-in closed forms; `progress` is called once per exponent done.
 pub fn run(cfg: &Config, progress: &(dyn Fn() + Sync)) -> Report {
-    run_with(cfg, closed::energy::<Rational>, progress)
+    run_with(
+        cfg,
+        crate::derivation::builtin::energy::<Rational>,
+        progress,
+    )
 }
 
 /// Runs the checks with a given closed form (tests substitute wrong ones).
@@ -221,6 +231,7 @@ pub fn run_with(
                 checks: 0,
                 passed: 0,
                 failures: Vec::new(),
+                symbolic: symbolic_verdict(lobe),
                 seconds: 0.0,
             };
             for o in outcomes {
@@ -237,6 +248,14 @@ pub fn run_with(
         digits: cfg.digits,
         strength: "exact for each integer n",
         lobes,
+    }
+}
+
+/// The derivation of `lobe`, checked symbolically (cheap: canonical forms only).
+pub fn symbolic_verdict(lobe: Lobe) -> String {
+    match builtin::derivation(lobe) {
+        Ok(d) => check::check(&d, &check::CheckConfig::symbolic_only(), None).symbolic_summary(),
+        Err(e) => format!("not derived: {e}"),
     }
 }
 

@@ -88,7 +88,7 @@ fn factor_outputs() {
 
 #[test]
 fn help_has_worked_examples() {
-    for sub in ["verify", "factor"] {
+    for sub in ["verify", "factor", "derive"] {
         let o = brdfnorm(&[sub, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         assert!(stdout(&o).contains("Examples:"), "{sub}");
@@ -157,4 +157,74 @@ fn bad_input_is_one_line_and_exit_2() {
             .collect();
         assert_eq!(meaningful.len(), 1, "{args:?}: {err}");
     }
+}
+
+#[test]
+fn derive_prints_the_checked_chain() {
+    let o = brdfnorm(&["derive", "blinn-phong-brdf"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.contains("= −2π ∫_1^0 ((1+t)/2)^(n/2) t dt"), "{out}");
+    assert_eq!(
+        out.matches("proved for all n except n ∈ {−2, −4}").count(),
+        12,
+        "{out}"
+    );
+    assert!(
+        out.trim_end()
+            .ends_with("F(n) = (n+2)(n+4)/(8π(n + 2^(−n/2)))    (all n except −2, −4)"),
+        "{out}"
+    );
+    let o = brdfnorm(&["derive", "phong", "--n", "3"]);
+    assert!(stdout(&o).contains("at n = 3: 1/4"), "I₃ = 1/4");
+    let o = brdfnorm(&["derive", "blinn-phong", "--n", "-2"]);
+    assert!(stdout(&o).contains("at n = -2: π·(4·ln 2)"));
+    assert!(stdout(&o).contains("not applicable: divides by zero at n = -2"));
+}
+
+#[test]
+fn derive_formats() {
+    let o = brdfnorm(&["derive", "phong", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["holds"], true);
+    assert_eq!(v["factor"], "(n+1)/(2π)");
+    assert_eq!(v["steps"][5]["rule"], "solve-linear");
+    assert_eq!(v["steps"][5]["strength"], "symbolic");
+    let o = brdfnorm(&["derive", "phong-brdf", "--format", "markdown"]);
+    let md = stdout(&o);
+    assert!(md.starts_with("# Derivation: `phong-brdf`"));
+    assert!(
+        md.contains("$$F(n) = \\left(n+2\\right)/\\left(2\\pi \\right)$$"),
+        "{md}"
+    );
+    let o = brdfnorm(&["derive", "blinn-phong-brdf", "--format", "latex"]);
+    let tex = stdout(&o);
+    assert!(
+        tex.starts_with("\\documentclass{article}") && tex.trim_end().ends_with("\\end{document}")
+    );
+    assert!(tex.contains("\\begin{align*}"));
+    for bad in [
+        &["derive", "phong", "--format", "pdf"][..],
+        &["derive", "phong", "--n", "1.5"],
+        &["derive", "cook-torrance"],
+    ] {
+        let o = brdfnorm(bad);
+        assert_eq!(o.status.code(), Some(2), "{bad:?}");
+    }
+}
+
+#[test]
+fn verify_shows_the_symbolic_verdict() {
+    let o = brdfnorm(&["verify", "--n", "0..=4"]);
+    let out = stdout(&o);
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("blinn-phong-brdf") && l.ends_with("all n except −2, −4")),
+        "{out}"
+    );
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("phong ") && l.ends_with("all n > −1")),
+        "{out}"
+    );
 }

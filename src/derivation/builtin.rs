@@ -378,3 +378,35 @@ pub fn derived_energy(lobe: Lobe) -> &'static Canon {
         .position(|&l| l == lobe)
         .expect("one of ALL")]
 }
+
+/// Route (a) as `verify` uses it: E(n) from the derived closed form, exactly, at integer n. At a
+/// pole of the closed form (an exceptional exponent) it is the l'Hôpital limit of the same form
+/// ([`crate::symbolic::Closed::limit_exact`]), which brings in ln 2.
+///
+/// # Errors
+/// [`crate::Error::Diverges`] outside the lobe's domain.
+///
+/// ```
+/// use brdfnorm::derivation::builtin::energy;
+/// use brdfnorm::lobe::Lobe;
+/// let e = energy::<rug::Rational>(Lobe::BlinnPhongBrdf, -4).unwrap();
+/// assert_eq!(e.to_string(), "π·(−4 + 8·ln 2)");
+/// ```
+pub fn energy<R: crate::exact::Rat>(lobe: Lobe, n: i64) -> crate::Result<crate::lobe::Energy<R>> {
+    use crate::exact::{QSqrt2, WithLn2};
+    lobe.check_domain(&Rational::from(n))?;
+    let form = derived_energy(lobe)
+        .as_closed()
+        .expect("E is a sum of π·2^(an+b) terms");
+    let over_pi: WithLn2<Rational> = match form.eval_exact(n) {
+        Ok(mut by_pi) => WithLn2::algebraic(by_pi.remove(&1).unwrap_or_else(QSqrt2::zero)),
+        Err(_) => form
+            .limit_exact(n)
+            .ok()
+            .and_then(|mut m| m.remove(&1))
+            .expect("the derived forms have removable singularities only"),
+    };
+    Ok(crate::lobe::Energy {
+        over_pi: over_pi.convert(),
+    })
+}

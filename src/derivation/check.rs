@@ -34,6 +34,17 @@ pub struct CheckConfig {
     pub digits: u64,
 }
 
+impl CheckConfig {
+    /// Symbolic checks only (no exact range, no numeric points).
+    pub fn symbolic_only() -> Self {
+        CheckConfig {
+            exact: (1, 0),
+            points: Vec::new(),
+            digits: 30,
+        }
+    }
+}
+
 impl Default for CheckConfig {
     fn default() -> Self {
         let q = |p: i64, d: i64| Rational::from((p, d));

@@ -32,7 +32,7 @@ pub enum Rule {
     FactorConstant,
     /// An integral replaced by a bracket of its power-rule antiderivative.
     PowerRule,
-    /// [F]ₐᵇ = F(b) − F(a).
+    /// \[F\]ₐᵇ = F(b) − F(a).
     EvaluateBrackets,
     /// Algebra on constants: a common denominator, collecting terms.
     Simplify,

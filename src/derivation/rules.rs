@@ -45,7 +45,7 @@ pub fn integral_factored(f: &Integrand, lo: Bound, hi: Bound) -> Expr {
     }
 }
 
-/// c·[g]ₐᵇ likewise.
+/// c·\[g\]ₐᵇ likewise.
 pub fn bracket_factored(f: &Integrand, lo: Bound, hi: Bound) -> (Closed, Expr) {
     let (c, g) = split_constant(f);
     (c, Expr::Bracket { f: g, lo, hi })

@@ -455,13 +455,11 @@ fn display_parts(c: &Closed, common_pi: i32) -> (Poly, Vec<(Basis, Poly)>) {
                 pi: b.pi - common_pi,
                 ..b.clone()
             };
-            if b.two_a.cmp0().is_ne() {
-                if let Some(k) = p.as_constant() {
-                    let twos = k.denom().find_one(0).unwrap_or(0);
-                    if twos > 0 && Integer::from(k.denom() >> twos) == 1 {
-                        p = Poly::constant(Rational::from(&k << twos));
-                        b.two_b = Rational::from(&b.two_b - twos);
-                    }
+            if let Some(k) = p.as_constant().filter(|_| b.two_a.cmp0().is_ne()) {
+                let twos = k.denom().find_one(0).unwrap_or(0);
+                if twos > 0 && Integer::from(k.denom() >> twos) == 1 {
+                    p = Poly::constant(Rational::from(&k << twos));
+                    b.two_b = Rational::from(&b.two_b - twos);
                 }
             }
             (b, p)
@@ -537,7 +535,6 @@ fn render_closed(c: &Closed) -> (String, bool) {
         *p = p.scale(&inv);
     }
     parts.reverse();
-    let multi = parts.len() > 1;
     let mut inner = String::new();
     for (i, (b, p)) in parts.iter().enumerate() {
         let t = render_term(b, p);
@@ -671,7 +668,7 @@ fn factor_text_poly(p: &Poly) -> String {
         lead.to_string()
     };
     for (r, m) in roots {
-        let f = Poly::linear(Rational::from(1), Rational::from(-r))
+        let f = Poly::linear(Rational::from(1), -r)
             .to_string()
             .replace(' ', "");
         for _ in 0..m {

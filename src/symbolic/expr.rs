@@ -43,7 +43,7 @@ pub enum Expr {
     Double(Integrand),
     /// ∫_Ω f dω over the upper hemisphere.
     Hemisphere(Integrand),
-    /// [f]_lo^hi.
+    /// \[f\]_lo^hi.
     Bracket {
         /// The function in brackets.
         f: Integrand,
@@ -449,10 +449,8 @@ fn t_monomial_integral(p: &super::term::Powers, sides: &mut Sides) -> Result<Clo
         // ∫₀¹ t^e dt = 1/(e+1), converging for e + 1 > 0.
         let e = e1.add_const(1);
         sides.positive(&e);
-        if let Some(k) = e.as_constant() {
-            if k.cmp0().is_le() {
-                return Err(OutOfClass("∫₀¹ t^e dt diverges".into()));
-            }
+        if e.as_constant().is_some_and(|k| k.cmp0().is_le()) {
+            return Err(OutOfClass("∫₀¹ t^e dt diverges".into()));
         }
         return Ok(Closed::ratfunc(
             super::RatFunc::poly(super::Poly::constant(Rational::from(1)))

@@ -173,8 +173,7 @@ impl Poly {
     pub fn rational_roots(&self) -> (Vec<(Rational, usize)>, Poly) {
         let mut rest = self.clone();
         let mut roots: Vec<(Rational, usize)> = Vec::new();
-        loop {
-            let Some(deg) = rest.degree() else { break };
+        while let Some(deg) = rest.degree() {
             if deg == 0 {
                 break;
             }
@@ -202,9 +201,7 @@ impl Poly {
             }
             let Some(r) = found else { break };
             push_root(&mut roots, r.clone());
-            rest = rest
-                .divrem(&Poly::linear(Rational::from(1), Rational::from(-r)))
-                .0;
+            rest = rest.divrem(&Poly::linear(Rational::from(1), -r)).0;
         }
         roots.sort_by(|a, b| b.0.cmp(&a.0));
         (roots, rest)
@@ -218,7 +215,7 @@ impl Poly {
             .fold(Integer::from(1), |l, x| l.lcm(x.denom()));
         self.c
             .iter()
-            .map(|x| Integer::from(x.numer() * Integer::from(&l / x.denom())))
+            .map(|x| x.numer() * Integer::from(&l / x.denom()))
             .collect()
     }
 

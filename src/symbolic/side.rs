@@ -35,7 +35,7 @@ impl Sides {
         if e.as_constant().is_none() {
             // Normalize to n > c or n < c.
             self.positive
-                .insert(e.scale(&Rational::from(1 / Rational::from(e.a.abs_ref()))));
+                .insert(e.scale(&(1 / Rational::from(e.a.abs_ref()))));
         }
     }
     /// Adds another set.
