@@ -57,6 +57,12 @@ pub enum Error {
         /// Precision reached.
         max_prec: u64,
     },
+    /// A file that cannot be read.
+    #[error("{0}")]
+    Io(String),
+    /// A file that cannot be parsed (the message carries position and caret).
+    #[error("{0}")]
+    Parse(String),
     /// The exact routes need an integer exponent.
     #[error(
         "n = {0} is not an integer; exact values exist for integer n only (use --digits for real n)"

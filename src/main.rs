@@ -70,6 +70,31 @@ enum Command {
         )]
         exact: String,
     },
+    /// Check derivations written in the .deriv format, line by line: each line must equal the one
+    /// before it (symbolically when both are in the kernel's class, else exactly per integer n,
+    /// else numerically), and the first false step is reported with a witness n.
+    #[command(
+        after_help = "Examples:\n  brdfnorm check examples/derivations/*.deriv\n  brdfnorm check my-notes.deriv --n 0..=1000 --digits 40\n  brdfnorm check my-notes.deriv --json\n\nThe format is described in docs/deriv-format.md.\nExit status: 0 every step holds, 1 a step is false, 2 a file cannot be read or parsed."
+    )]
+    Check {
+        /// The files.
+        #[arg(required = true)]
+        files: Vec<std::path::PathBuf>,
+        /// Integer range of the exact check (clipped to the file's domain).
+        #[arg(
+            long,
+            value_name = "A..=B",
+            default_value = "-8..=64",
+            allow_hyphen_values = true
+        )]
+        n: String,
+        /// Digits of the numeric check.
+        #[arg(long, default_value_t = 30)]
+        digits: u64,
+        /// Print one JSON document instead of text.
+        #[arg(long)]
+        json: bool,
+    },
     /// Print the normalization factor F(n) (or the energy E(n)) correctly rounded, or exactly.
     #[command(
         after_help = "Examples:\n  brdfnorm factor blinn-phong-brdf --n 37\n  brdfnorm factor blinn-phong-brdf --n 1 --exact      # (15/4 − 15/8·√2)/π\n  brdfnorm factor blinn-phong --n -2 --exact          # 1/(π·(4·ln 2))\n  brdfnorm factor blinn-phong-brdf --n -1.999999999999 --digits 40\n\nn is read exactly as typed (a decimal or a fraction is a rational, never rounded through f64)."
@@ -174,6 +199,50 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
             print_out(&out);
             Ok(if r.holds { 0 } else { 1 })
         }
+        Command::Check {
+            files,
+            n,
+            digits,
+            json,
+        } => {
+            let range = verify::parse_range(&n)?;
+            if range.0.unsigned_abs().max(range.1.unsigned_abs()) > 100_000 {
+                return Err(brdfnorm::Error::ExponentOutOfRange {
+                    n,
+                    what: "check --n",
+                    max: 100_000,
+                });
+            }
+            if digits == 0 || digits > 1000 {
+                return Err(brdfnorm::Error::DigitsOutOfRange(digits));
+            }
+            let mut reports = Vec::new();
+            let mut texts = Vec::new();
+            for f in &files {
+                let name = f.display().to_string();
+                let bytes = std::fs::read(f)
+                    .map_err(|e| brdfnorm::Error::Io(format!("cannot read {name}: {e}")))?;
+                let parsed = brdfnorm::derivation::file::parse_file(&bytes)
+                    .map_err(|e| brdfnorm::Error::Parse(render_parse_error(&name, &e)))?;
+                reports.push(brdfnorm::derivation::user::check_file(
+                    &name, &parsed, range, digits,
+                ));
+                texts.push(String::from_utf8_lossy(&bytes).into_owned());
+            }
+            let ok = reports.iter().all(|r| r.holds);
+            let out = if json {
+                serde_json::to_string_pretty(&reports).expect("report serializes") + "\n"
+            } else {
+                reports
+                    .iter()
+                    .zip(&texts)
+                    .map(|(r, t)| report::check_text(r, t))
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            };
+            print_out(&out);
+            Ok(if ok { 0 } else { 1 })
+        }
         Command::Factor {
             lobe,
             n,
@@ -202,6 +271,26 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
             Ok(0)
         }
     }
+}
+
+/// `file:line:col: error: message`, the line, and a caret under the offending character.
+fn render_parse_error(name: &str, e: &brdfnorm::derivation::file::FileError) -> String {
+    if e.line == 0 {
+        return format!("{name}: {}", e.message);
+    }
+    let mut s = format!("{name}:{}:{}: {}", e.line, e.column, e.message);
+    if !e.text.is_empty() && e.column > 0 {
+        let w = e.line.to_string().len();
+        s.push_str(&format!(
+            "\n{:w$} |\n{} | {}\n{:w$} | {}^",
+            "",
+            e.line,
+            e.text,
+            "",
+            " ".repeat(e.column - 1)
+        ));
+    }
+    s
 }
 
 fn print_out(s: &str) {

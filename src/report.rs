@@ -254,3 +254,89 @@ fn latex_text(t: &str) -> String {
     }
     out
 }
+
+/// `check` as text: a line per step with its verdict, then compiler-style diagnostics for the false
+/// steps (the first is the error; later ones are compared against a false line).
+pub fn check_text(r: &crate::derivation::user::FileReport, sources: &str) -> String {
+    let mut s = String::new();
+    let src_lines: Vec<&str> = sources.lines().collect();
+    let held = r
+        .lines
+        .iter()
+        .filter(|l| l.report.number > 0 && l.report.rule != crate::derivation::Rule::Definition)
+        .count();
+    for l in &r.lines {
+        let first = l.report.rule == crate::derivation::Rule::Definition;
+        let lhs = if first {
+            format!("{} =", l.claim)
+        } else {
+            "  =".into()
+        };
+        let verdict = if first {
+            "definition".to_string()
+        } else if l.report.holds {
+            format!("✓ {}", strength_phrase(&l.report))
+        } else {
+            "✗ FALSE".to_string()
+        };
+        let text: String = l.text.chars().take(70).collect();
+        let _ = writeln!(
+            s,
+            "{:>4}:{:<3} {lhs} {text:<70}  {verdict}",
+            l.line, l.column
+        );
+    }
+    let failures: Vec<&crate::derivation::user::LineReport> =
+        r.lines.iter().filter(|l| !l.report.holds).collect();
+    for (i, l) in failures.iter().enumerate() {
+        let kind = if i == 0 { "error" } else { "note" };
+        let what = if i == 0 {
+            "this step does not hold"
+        } else {
+            "this step differs from the false step before it"
+        };
+        let _ = writeln!(s, "{}:{}:{}: {kind}: {what}", r.path, l.line, l.column);
+        let src = src_lines.get(l.line - 1).copied().unwrap_or("");
+        let width = l.line.to_string().len();
+        let _ = writeln!(s, "{:width$} |", "");
+        let _ = writeln!(s, "{} | {}", l.line, src);
+        let carets = "^".repeat(l.text.chars().count().max(1));
+        let _ = writeln!(s, "{:width$} | {}{carets}", "", " ".repeat(l.column - 1));
+        match &l.report.witness {
+            Some(w) => {
+                let _ = writeln!(
+                    s,
+                    "{:width$} = at n = {}: the line before is {}, this line is {}",
+                    "", w.n, w.lhs, w.rhs
+                );
+            }
+            None => {
+                let _ = writeln!(s, "{:width$} = {}", "", l.report.symbolic);
+            }
+        }
+    }
+    let total = held;
+    if r.holds {
+        let _ = writeln!(s, "{}: all {total} steps hold", r.path);
+    } else {
+        let _ = writeln!(
+            s,
+            "{}: {} of {total} steps do not hold",
+            r.path,
+            failures.len()
+        );
+    }
+    s
+}
+
+fn strength_phrase(st: &StepReport) -> String {
+    match st.strength {
+        Strength::Symbolic => st.verdict(),
+        Strength::Exact => format!("exact for {} integers n", st.exact_checked),
+        Strength::Numeric => format!(
+            "numeric at {} n (outside the symbolic class)",
+            st.numeric_checked
+        ),
+        Strength::Unchecked => "unchecked".into(),
+    }
+}

@@ -35,6 +35,10 @@ pub struct CheckConfig {
 }
 
 impl CheckConfig {
+    /// The working precision of the numeric check: D digits and 20 guard digits.
+    pub fn precision(&self) -> u32 {
+        ((self.digits + 20) as f64 * BITS_PER_DIGIT) as u32
+    }
     /// Symbolic checks only (no exact range, no numeric points).
     pub fn symbolic_only() -> Self {
         CheckConfig {
@@ -119,6 +123,27 @@ pub struct StepReport {
 }
 
 impl StepReport {
+    /// A report with nothing checked yet.
+    pub fn blank(number: usize, subject: &str, expr: String, rule: Rule, note: &str) -> Self {
+        StepReport {
+            number,
+            subject: subject.to_string(),
+            expr,
+            rule,
+            note: note.to_string(),
+            sides: String::new(),
+            excluded: Vec::new(),
+            lower_bound: None,
+            symbolic: "definition".into(),
+            exact_checked: 0,
+            not_applicable: Vec::new(),
+            numeric_checked: 0,
+            holds: true,
+            strength: Strength::Unchecked,
+            witness: None,
+            value_at: None,
+        }
+    }
     /// `proved for all n except n ∈ {−2, −4}` and the like.
     pub fn verdict(&self) -> String {
         if !self.holds {
@@ -209,14 +234,14 @@ impl ChainReport {
 }
 
 /// An expression's values at every strength.
-struct Vals {
+pub(crate) struct Vals {
     sym: Result<Canon, OutOfClass>,
     sides: Sides,
     exact: Vec<Result<ExactVal, NotApplicable>>,
     numeric: Vec<Result<Float, NotApplicable>>,
 }
 
-fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
+pub(crate) fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
     let mut sides = Sides::new();
     let sym = e.eval_symbolic(&mut sides);
     let exact = (cfg.exact.0..=cfg.exact.1)
@@ -244,7 +269,7 @@ fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
 
 /// Checks every step of a derivation; `value_at` adds each step's exact value at that n.
 pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainReport {
-    let prec = ((cfg.digits + 20) as f64 * BITS_PER_DIGIT) as u32;
+    let prec = cfg.precision();
     // Values of every right side and every `defines`, in parallel.
     let exprs: Vec<&Expr> = d
         .steps
@@ -266,21 +291,6 @@ pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainR
         };
         last.insert(&s.subject, rhs_i);
         let mut rep = StepReport {
-            number: i + 1,
-            subject: s.subject.clone(),
-            expr: s.expr.to_string(),
-            rule: s.rule,
-            note: s.note.clone(),
-            sides: String::new(),
-            excluded: Vec::new(),
-            lower_bound: None,
-            symbolic: "definition".into(),
-            exact_checked: 0,
-            not_applicable: Vec::new(),
-            numeric_checked: 0,
-            holds: true,
-            strength: Strength::Unchecked,
-            witness: None,
             value_at: value_at.map(|n| {
                 match (
                     d.lobe.check_domain(&Rational::from(n)),
@@ -291,6 +301,7 @@ pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainR
                     (Ok(()), Err(e)) => format!("not applicable: {e}"),
                 }
             }),
+            ..StepReport::blank(i + 1, &s.subject, s.expr.to_string(), s.rule, &s.note)
         };
         let rhs = &vals[rhs_i];
         let Some(lhs_i) = lhs_i else {
@@ -316,7 +327,7 @@ pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainR
     }
 }
 
-fn compare(rep: &mut StepReport, lhs: &Vals, rhs: &Vals, cfg: &CheckConfig) {
+pub(crate) fn compare(rep: &mut StepReport, lhs: &Vals, rhs: &Vals, cfg: &CheckConfig) {
     let mut sides = lhs.sides.clone();
     sides.extend(&rhs.sides);
     rep.sides = sides.to_string();

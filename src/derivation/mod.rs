@@ -3,7 +3,11 @@
 
 pub mod builtin;
 pub mod check;
+pub mod file;
+pub mod lower;
 pub mod rules;
+pub mod syntax;
+pub mod user;
 
 use serde::Serialize;
 

@@ -189,6 +189,7 @@ impl fmt::Display for ExactVal {
                 };
                 match *p {
                     0 => inner,
+                    -1 if !inner.contains([' ', '/']) => format!("{inner}/π"),
                     -1 => format!("({inner})/π"),
                     _ if inner == "1" => pi,
                     _ => format!("{pi}·({inner})"),

@@ -1,0 +1,241 @@
+//! Checking a derivation someone wrote (`.deriv`): each line against the one before it, at the
+//! strongest strength available — symbolic and exact when both lines fall in the kernel's class,
+//! numeric (quadrature in the written variables) otherwise.
+
+use std::collections::HashMap;
+
+use rayon::prelude::*;
+use rug::{Float, Rational};
+use serde::Serialize;
+
+use super::Rule;
+use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values};
+use super::file::{DerivFile, Domain};
+use super::lower::{Names, eval_numeric, lower};
+use super::syntax::Ast;
+use rug::ops::Pow;
+
+/// The verdict on one line.
+#[derive(Clone, Debug, Serialize)]
+pub struct LineReport {
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column of the expression.
+    pub column: usize,
+    /// The claim the line belongs to.
+    pub claim: String,
+    /// The line's expression as written.
+    pub text: String,
+    /// Whether the line is in the kernel's class.
+    pub in_class: bool,
+    /// Why not, if not.
+    pub out_of_class: Option<String>,
+    /// The verdict (rule `definition` for a claim's first line).
+    pub report: StepReport,
+}
+
+/// The verdict on a file.
+#[derive(Clone, Debug, Serialize)]
+pub struct FileReport {
+    /// The file as given.
+    pub path: String,
+    /// Per line.
+    pub lines: Vec<LineReport>,
+    /// Whether every step holds.
+    pub holds: bool,
+    /// Index into `lines` of the first false step.
+    pub first_failure: Option<usize>,
+    /// The integer range of the exact check, after the domain.
+    pub exact_range: (i64, i64),
+}
+
+/// The check configuration for a file's domain: the exact range clipped to it, the numeric points
+/// in it (integers for an integer domain).
+pub fn config_for(domain: &Domain, range: (i64, i64), digits: u64) -> CheckConfig {
+    let mut lo = range.0;
+    if let Some((l, _)) = &domain.lower {
+        // The first integer in the domain (the bound is at most a few digits, from the header).
+        let mut start = l
+            .clone()
+            .floor()
+            .numer()
+            .to_i64()
+            .unwrap_or(lo)
+            .max(lo.saturating_sub(1));
+        while !domain.contains(&Rational::from(start)) && start <= range.1 {
+            start += 1;
+        }
+        lo = lo.max(start);
+    }
+    let base = CheckConfig::default();
+    let points: Vec<Rational> = if domain.integer {
+        [1i64, 5, 12]
+            .into_iter()
+            .map(Rational::from)
+            .filter(|p| domain.contains(p))
+            .collect()
+    } else {
+        base.points
+            .into_iter()
+            .filter(|p| domain.contains(p))
+            .collect()
+    };
+    CheckConfig {
+        exact: (lo, range.1),
+        points,
+        digits,
+    }
+}
+
+/// Checks every line of a parsed file.
+pub fn check_file(path: &str, f: &DerivFile, range: (i64, i64), digits: u64) -> FileReport {
+    let cfg = config_for(&f.domain, range, digits);
+    let prec = cfg.precision();
+    let defs: HashMap<String, Ast> = f
+        .claims
+        .iter()
+        .map(|c| (c.name.clone(), c.lines[0].ast.clone()))
+        .collect();
+    // Lower the definitions, resolving names that refer to other claims.
+    let mut names = Names::new();
+    loop {
+        let before = names.len();
+        for c in &f.claims {
+            if !names.contains_key(&c.name) {
+                if let Ok(e) = lower(&c.lines[0].ast, &names) {
+                    names.insert(c.name.clone(), e);
+                }
+            }
+        }
+        if names.len() == before {
+            break;
+        }
+    }
+    let flat: Vec<(&str, &super::file::Line, bool)> = f
+        .claims
+        .iter()
+        .flat_map(|c| {
+            c.lines
+                .iter()
+                .enumerate()
+                .map(move |(i, l)| (c.name.as_str(), l, i == 0))
+        })
+        .collect();
+    let lowered: Vec<Result<crate::symbolic::Expr, String>> = flat
+        .iter()
+        .map(|(_, l, _)| lower(&l.ast, &names).map_err(|e| e.0))
+        .collect();
+    let vals: Vec<Option<Vals>> = lowered
+        .par_iter()
+        .map(|e| e.as_ref().ok().map(|e| values(e, &cfg, prec)))
+        .collect();
+    let mut lines = Vec::new();
+    for (k, (claim, l, first)) in flat.iter().enumerate() {
+        let mut rep = StepReport::blank(
+            k + 1,
+            claim,
+            l.text.clone(),
+            if *first {
+                Rule::Definition
+            } else {
+                Rule::Simplify
+            },
+            "",
+        );
+        if !first {
+            match (&vals[k - 1], &vals[k]) {
+                (Some(a), Some(b)) => compare(&mut rep, a, b, &cfg),
+                _ => numeric_only(
+                    &mut rep,
+                    &flat[k - 1].1.ast,
+                    &l.ast,
+                    &cfg,
+                    prec,
+                    &defs,
+                    &f.domain,
+                ),
+            }
+        }
+        lines.push(LineReport {
+            line: l.line,
+            column: l.column,
+            claim: claim.to_string(),
+            text: l.text.clone(),
+            in_class: lowered[k].is_ok(),
+            out_of_class: lowered[k].as_ref().err().cloned(),
+            report: rep,
+        });
+    }
+    let first_failure = lines.iter().position(|l| !l.report.holds);
+    FileReport {
+        path: path.to_string(),
+        holds: first_failure.is_none(),
+        first_failure,
+        lines,
+        exact_range: cfg.exact,
+    }
+}
+
+/// The numeric check for lines outside the class: both sides by direct evaluation at the domain's
+/// sample points, compared to D digits.
+fn numeric_only(
+    rep: &mut StepReport,
+    a: &Ast,
+    b: &Ast,
+    cfg: &CheckConfig,
+    prec: u32,
+    defs: &HashMap<String, Ast>,
+    domain: &Domain,
+) {
+    rep.symbolic = "not decided (outside the symbolic class)".into();
+    let tol = Float::with_val(64, 10).pow(-(cfg.digits as i32));
+    let results: Vec<(Rational, Result<Float, String>, Result<Float, String>)> = cfg
+        .points
+        .par_iter()
+        .filter(|p| domain.contains(p))
+        .map(|p| {
+            (
+                p.clone(),
+                eval_numeric(a, p, prec, defs),
+                eval_numeric(b, p, prec, defs),
+            )
+        })
+        .collect();
+    let mut failed = false;
+    for (p, x, y) in results {
+        match (x, y) {
+            (Ok(x), Ok(y)) => {
+                rep.numeric_checked += 1;
+                let scale =
+                    Float::with_val(prec, x.abs_ref()).max(&Float::with_val(prec, y.abs_ref()));
+                if Float::with_val(prec, &x - &y).abs() > Float::with_val(prec, &scale * &tol) {
+                    failed = true;
+                    if rep.witness.is_none() {
+                        let show = |v: &Float| v.to_string_radix(10, Some(cfg.digits as usize));
+                        rep.witness = Some(Witness {
+                            n: p.to_string(),
+                            lhs: show(&x),
+                            rhs: show(&y),
+                        });
+                    }
+                }
+            }
+            (Err(e), _) | (_, Err(e)) => {
+                if rep.symbolic.starts_with("not decided") {
+                    rep.symbolic =
+                        format!("not decided (outside the symbolic class); numeric: {e}");
+                }
+            }
+        }
+    }
+    rep.holds = !failed;
+    rep.strength = if failed || rep.numeric_checked == 0 {
+        Strength::Unchecked
+    } else {
+        Strength::Numeric
+    };
+    if rep.numeric_checked == 0 && !failed {
+        rep.holds = false;
+        rep.symbolic = format!("{}; no check could be made", rep.symbolic);
+    }
+}
