@@ -276,8 +276,10 @@ pub fn check_text(r: &crate::derivation::user::FileReport, sources: &str) -> Str
             "definition".to_string()
         } else if l.report.holds {
             format!("✓ {}", strength_phrase(&l.report))
-        } else {
+        } else if l.report.witness.is_some() {
             "✗ FALSE".to_string()
+        } else {
+            "✗ could not be checked".to_string()
         };
         let text: String = l.text.chars().take(70).collect();
         let _ = writeln!(
@@ -290,10 +292,10 @@ pub fn check_text(r: &crate::derivation::user::FileReport, sources: &str) -> Str
         r.lines.iter().filter(|l| !l.report.holds).collect();
     for (i, l) in failures.iter().enumerate() {
         let kind = if i == 0 { "error" } else { "note" };
-        let what = if i == 0 {
-            "this step does not hold"
-        } else {
-            "this step differs from the false step before it"
+        let what = match (i, l.report.witness.is_some()) {
+            (_, false) => "this step could not be checked",
+            (0, true) => "this step does not hold",
+            (_, true) => "this step differs from the false step before it",
         };
         let _ = writeln!(s, "{}:{}:{}: {kind}: {what}", r.path, l.line, l.column);
         let src = src_lines.get(l.line - 1).copied().unwrap_or("");

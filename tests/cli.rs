@@ -88,7 +88,7 @@ fn factor_outputs() {
 
 #[test]
 fn help_has_worked_examples() {
-    for sub in ["verify", "factor", "derive"] {
+    for sub in ["verify", "factor", "derive", "check"] {
         let o = brdfnorm(&[sub, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         assert!(stdout(&o).contains("Examples:"), "{sub}");
@@ -227,4 +227,43 @@ fn verify_shows_the_symbolic_verdict() {
             .any(|l| l.starts_with("phong ") && l.ends_with("all n > −1")),
         "{out}"
     );
+}
+
+#[test]
+fn check_reports_unreadable_and_unparsable_files_with_exit_2() {
+    let dir = std::env::temp_dir().join(format!("brdfnorm-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let o = brdfnorm(&["check", dir.join("missing.deriv").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("brdfnorm: cannot read "),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(stderr(&o).lines().count(), 1);
+    let bad = dir.join("bad.deriv");
+    std::fs::write(&bad, "n: real\nE = (n + 2\n").unwrap();
+    let o = brdfnorm(&["check", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains("bad.deriv:2:11: expected ')', found the end of the line"),
+        "{err}"
+    );
+    assert!(
+        err.lines().last().unwrap().ends_with("|           ^"),
+        "{err}"
+    );
+    let bin = dir.join("binary.deriv");
+    std::fs::write(&bin, b"n: real\nE = \xc3\x28\n").unwrap();
+    let o = brdfnorm(&["check", bin.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("the file is not valid UTF-8"),
+        "{}",
+        stderr(&o)
+    );
+    let o = brdfnorm(&["check", bad.to_str().unwrap(), "--digits", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
 }

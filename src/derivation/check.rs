@@ -245,12 +245,13 @@ pub(crate) fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
     let mut sides = Sides::new();
     let sym = e.eval_symbolic(&mut sides);
     let exact = (cfg.exact.0..=cfg.exact.1)
+        .into_par_iter()
         .map(|n| e.eval_exact(n))
         .collect();
     // Quadrature outside the convergence domain cannot converge and costs the most: skip it.
     let numeric = cfg
         .points
-        .iter()
+        .par_iter()
         .map(|p| {
             if sym.is_err() || sides.allows(p) {
                 e.eval_numeric(p, prec)

@@ -60,23 +60,20 @@ pub fn lower(a: &Ast, names: &Names) -> Result<Expr, OutOfClass> {
         Ast::Call(..) => Expr::c(lower_closed(a)?),
         Ast::Int { body, var, lo, hi } => {
             // ∫_0^{2π} ∫_0^{π/2} f dθ dφ
-            if var == "φ" {
-                if let Ast::Int {
+            if var == "φ"
+                && let Ast::Int {
                     body: inner,
                     var: v2,
                     lo: l2,
                     hi: h2,
                 } = body.as_ref()
-                {
-                    if v2 == "θ"
-                        && bound(l2)? == Bound::Zero
-                        && bound(h2)? == Bound::HalfPi
-                        && bound(lo)? == Bound::Zero
-                        && bound(hi)? == Bound::TwoPi
-                    {
-                        return Ok(Expr::Double(integrand(inner, Var::Theta)?));
-                    }
-                }
+                && v2 == "θ"
+                && bound(l2)? == Bound::Zero
+                && bound(h2)? == Bound::HalfPi
+                && bound(lo)? == Bound::Zero
+                && bound(hi)? == Bound::TwoPi
+            {
+                return Ok(Expr::Double(integrand(inner, Var::Theta)?));
             }
             let v = var_of(var)?;
             Expr::Integral {
@@ -356,7 +353,16 @@ pub fn eval_numeric(
     defs: &HashMap<String, Ast>,
 ) -> Result<Float, String> {
     let mut env: Vec<(String, Float)> = vec![("n".into(), Float::with_val(prec, n))];
+    BUDGET.with(|b| b.set(MAX_EVALUATIONS));
     eval(a, &mut env, prec, defs, 0)
+}
+
+/// Integrand evaluations one numeric value may cost: nested integrals multiply, and a bound keeps
+/// any input from running for hours.
+const MAX_EVALUATIONS: u64 = 200_000;
+
+thread_local! {
+    static BUDGET: std::cell::Cell<u64> = const { std::cell::Cell::new(MAX_EVALUATIONS) };
 }
 
 fn eval(
@@ -459,16 +465,42 @@ fn integrate(
     if !lo.is_finite() || !hi.is_finite() {
         return Err("an integral with infinite bounds".into());
     }
+    if BUDGET.with(|b| b.get()) == 0 {
+        return Err(format!(
+            "numeric evaluation needs more than {MAX_EVALUATIONS} integrand evaluations"
+        ));
+    }
     let (a, b, sign) = if lo <= hi {
         (lo.clone(), hi.clone(), 1)
     } else {
         (hi.clone(), lo.clone(), -1)
     };
     let err = std::cell::RefCell::new(None);
+    let scope = std::cell::RefCell::new(env.to_vec());
     let f = |x: &Float| -> Float {
-        let mut e = env.to_vec();
+        let left = BUDGET.with(|b| {
+            let v = b.get().saturating_sub(1);
+            b.set(v);
+            v
+        });
+        if err.borrow().is_some() {
+            // The integral has already failed: finish the sweep cheaply.
+            return Float::with_val(prec, 0);
+        }
+        if left == 0 {
+            err.borrow_mut().get_or_insert_with(|| {
+                format!(
+                    "numeric evaluation needs more than {MAX_EVALUATIONS} integrand evaluations"
+                )
+            });
+            return Float::with_val(prec, 0);
+        }
+        // One environment per integral, extended and restored per node (no copies per node).
+        let mut e = scope.borrow_mut();
         e.push((var.to_string(), x.clone()));
-        match eval(body, &mut e, prec, defs, depth + 1) {
+        let r = eval(body, &mut e, prec, defs, depth + 1);
+        e.pop();
+        match r {
             Ok(v) => v,
             Err(m) => {
                 err.borrow_mut().get_or_insert(m);

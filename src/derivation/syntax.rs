@@ -21,6 +21,12 @@ use std::fmt;
 
 use rug::{Integer, Rational};
 
+/// Names that are functions or keywords, never variables.
+const RESERVED: [&str; 7] = ["cos", "sin", "sqrt", "exp", "ln", "log", "int"];
+
+const INFINITE: &str =
+    "infinite bounds are not supported: the lobes' integrals are over finite intervals";
+
 /// The deepest nesting the parser accepts (each level is a recursion).
 pub const MAX_DEPTH: usize = 200;
 
@@ -87,7 +93,7 @@ pub enum Ast {
     },
     /// ∫_Ω body dω.
     Hemisphere(Box<Ast>),
-    /// [body]_lo^hi, in `var` if given.
+    /// \[body\]_lo^hi, in `var` if given.
     Bracket {
         /// The function.
         body: Box<Ast>,
@@ -229,6 +235,7 @@ struct Parser {
     toks: Vec<(Tok, usize)>,
     pos: usize,
     depth: usize,
+    advanced: bool,
 }
 
 type PResult = Result<Ast, ParseError>;
@@ -242,10 +249,18 @@ impl Parser {
     }
     fn bump(&mut self) -> Tok {
         let t = self.toks[self.pos].0.clone();
-        if self.pos + 1 < self.toks.len() {
+        self.advanced = self.pos + 1 < self.toks.len();
+        if self.advanced {
             self.pos += 1;
         }
         t
+    }
+    /// Undoes the last `bump` (which does not move past the end).
+    fn back(&mut self) {
+        if self.advanced {
+            self.pos -= 1;
+            self.advanced = false;
+        }
     }
     fn err(&self, expected: &str) -> ParseError {
         let found = match self.peek() {
@@ -398,12 +413,21 @@ impl Parser {
 
     /// A number, name or π (no calls): for bounds.
     fn primary_atom(&mut self) -> PResult {
+        let col = self.col();
         match self.bump() {
+            Tok::Ident(s) if s == "inf" || s == "infinity" => Err(ParseError {
+                column: col,
+                message: INFINITE.into(),
+            }),
+            Tok::Ident(s) if RESERVED.contains(&s.as_str()) => Err(ParseError {
+                column: col,
+                message: format!("'{s}' is a function, not a value: write {s}(…)"),
+            }),
             Tok::Num(v) => Ok(Ast::Num(v)),
             Tok::Ident(s) if s == "π" => Ok(Ast::Pi),
             Tok::Ident(s) => Ok(Ast::Var(s)),
             _ => {
-                self.pos -= 1;
+                self.back();
                 Err(self.err("a bound (a number, π, or {…})"))
             }
         }
@@ -481,7 +505,7 @@ impl Parser {
                             let var = match self.bump() {
                                 Tok::Ident(v) => v,
                                 _ => {
-                                    self.pos -= 1;
+                                    self.back();
                                     return Err(self.err("the integration variable"));
                                 }
                             };
@@ -490,7 +514,12 @@ impl Parser {
                             self.expect(',')?;
                             let hi = self.expr()?;
                             self.expect(')')?;
-                            Ok(Ast::Int { body: Box::new(body), var, lo: Box::new(lo), hi: Box::new(hi) })
+                            Ok(Ast::Int {
+                                body: Box::new(body),
+                                var,
+                                lo: Box::new(lo),
+                                hi: Box::new(hi),
+                            })
                         } else {
                             self.integral_sub()
                         }
@@ -504,7 +533,11 @@ impl Parser {
                             _ => Func::Ln,
                         };
                         // cos^e x = (cos x)^e
-                        let power = if self.eat('^') { Some(self.unary_no_juxt()?) } else { None };
+                        let power = if self.eat('^') {
+                            Some(self.unary_no_juxt()?)
+                        } else {
+                            None
+                        };
                         let arg = if self.eat('(') {
                             let e = self.expr()?;
                             self.expect(')')?;
@@ -521,14 +554,29 @@ impl Parser {
                             None => call,
                         })
                     }
-                    "inf" | "infinity" | "∞" => Err(ParseError { column: col, message: "infinite bounds are not supported: the lobes' integrals are over finite intervals".into() }),
-                    _ if s.chars().all(|c| c.is_alphabetic() || c == 'ₙ' || c.is_ascii_digit()) => {
-                        if matches!(self.peek(), Tok::Sym('(')) && !is_known_var(&s) && s.len() > 1 {
-                            return Err(ParseError { column: col, message: format!("unknown function '{s}'; known: cos, sin, sqrt, exp, ln") });
+                    "inf" | "infinity" => Err(ParseError {
+                        column: col,
+                        message: INFINITE.into(),
+                    }),
+                    _ if s
+                        .chars()
+                        .all(|c| c.is_alphabetic() || c == 'ₙ' || c.is_ascii_digit()) =>
+                    {
+                        if matches!(self.peek(), Tok::Sym('(')) && !is_known_var(&s) && s.len() > 1
+                        {
+                            return Err(ParseError {
+                                column: col,
+                                message: format!(
+                                    "unknown function '{s}'; known: cos, sin, sqrt, exp, ln"
+                                ),
+                            });
                         }
                         Ok(Ast::Var(s))
                     }
-                    _ => Err(ParseError { column: col, message: format!("unexpected '{s}'") }),
+                    _ => Err(ParseError {
+                        column: col,
+                        message: format!("unexpected '{s}'"),
+                    }),
                 }
             }
             _ => Err(self.err("a number, a name, '(' or an integral")),
@@ -544,7 +592,7 @@ impl Parser {
             match self.bump() {
                 Tok::Ident(d) if d == "dω" || d == "domega" => Ok(Ast::Hemisphere(Box::new(body))),
                 _ => {
-                    self.pos -= 1;
+                    self.back();
                     Err(self.err("'dω' closing the hemisphere integral"))
                 }
             }
@@ -564,7 +612,7 @@ impl Parser {
                     })
                 }
                 _ => {
-                    self.pos -= 1;
+                    self.back();
                     Err(self.err("the differential (dθ, dt, dφ) closing the integral"))
                 }
             }
@@ -597,12 +645,38 @@ pub fn parse_expr(src: &str) -> Result<Ast, ParseError> {
         toks,
         pos: 0,
         depth: 0,
+        advanced: false,
     };
     let e = p.expr()?;
     if *p.peek() != Tok::End {
         return Err(p.err("an operator or the end of the line"));
     }
     Ok(e)
+}
+
+/// p/q as an exact decimal when q = 2^a·5^b (every literal the parser reads is one).
+fn terminating_decimal(v: &Rational) -> Option<String> {
+    if v.cmp0().is_lt() {
+        return None;
+    }
+    let mut q = v.denom().clone();
+    let (mut twos, mut fives) = (0u32, 0u32);
+    while q.is_divisible_u(2) {
+        q /= 2;
+        twos += 1;
+    }
+    while q.is_divisible_u(5) {
+        q /= 5;
+        fives += 1;
+    }
+    if q != 1 {
+        return None;
+    }
+    let k = twos.max(fives);
+    let scaled = (v.numer() * Integer::from(Integer::u_pow_u(10, k))) / v.denom();
+    let digits = format!("{:0>width$}", scaled.to_string(), width = k as usize + 1);
+    let (int, frac) = digits.split_at(digits.len() - k as usize);
+    Some(format!("{int}.{frac}"))
 }
 
 fn prec(a: &Ast) -> u8 {
@@ -633,6 +707,8 @@ impl fmt::Display for Ast {
                     } else {
                         write!(f, "{v}")
                     }
+                } else if let Some(d) = terminating_decimal(v) {
+                    f.write_str(&d)
                 } else {
                     write!(f, "({}/{})", v.numer(), v.denom())
                 }

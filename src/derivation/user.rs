@@ -101,10 +101,11 @@ pub fn check_file(path: &str, f: &DerivFile, range: (i64, i64), digits: u64) -> 
     loop {
         let before = names.len();
         for c in &f.claims {
-            if !names.contains_key(&c.name) {
-                if let Ok(e) = lower(&c.lines[0].ast, &names) {
-                    names.insert(c.name.clone(), e);
-                }
+            if names.contains_key(&c.name) {
+                continue;
+            }
+            if let Ok(e) = lower(&c.lines[0].ast, &names) {
+                names.insert(c.name.clone(), e);
             }
         }
         if names.len() == before {
@@ -189,7 +190,8 @@ fn numeric_only(
 ) {
     rep.symbolic = "not decided (outside the symbolic class)".into();
     let tol = Float::with_val(64, 10).pow(-(cfg.digits as i32));
-    let results: Vec<(Rational, Result<Float, String>, Result<Float, String>)> = cfg
+    type Sides = (Rational, Result<Float, String>, Result<Float, String>);
+    let results: Vec<Sides> = cfg
         .points
         .par_iter()
         .filter(|p| domain.contains(p))

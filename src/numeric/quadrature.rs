@@ -95,6 +95,15 @@ pub fn tanh_sinh(
             sum += f(&x) * w;
         }
         let estimate = Float::with_val(prec, &sum * &width) >> level;
+        if !estimate.is_finite() {
+            // A NaN or infinity at some node: more levels cannot help.
+            return Quadrature {
+                value: estimate,
+                error: Float::with_val(prec, f64::INFINITY),
+                evaluations,
+                converged: false,
+            };
+        }
         if let Some(p) = &prev {
             let diff = Float::with_val(prec, &estimate - p).abs();
             let scale = Float::with_val(prec, estimate.abs_ref()) >> target_bits;

@@ -495,7 +495,7 @@ fn integral_exact(f: &Integrand, lo: Bound, hi: Bound, n: i64) -> Result<ExactVa
         | (Var::T, Bound::One, Bound::Zero)
         | (Var::Phi, Bound::TwoPi, Bound::Zero) => Ok(integral_exact(f, hi, lo, n)?.neg()),
         (Var::Theta, Bound::Zero, Bound::HalfPi) => integral_exact(
-            &f.substitute_cos().map_err(outside)?,
+            &substituted(f).map_err(outside)?,
             Bound::Zero,
             Bound::One,
             n,
@@ -560,6 +560,27 @@ fn integral_exact(f: &Integrand, lo: Bound, hi: Bound, n: i64) -> Result<ExactVa
             hi.text()
         ))),
     }
+}
+
+thread_local! {
+    /// t = cos θ applied once per integrand, not once per exponent of a sweep.
+    static SUBSTITUTED: std::cell::RefCell<std::collections::HashMap<Integrand, Result<Integrand, OutOfClass>>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
+}
+
+fn substituted(f: &Integrand) -> Result<Integrand, OutOfClass> {
+    if let Some(r) = SUBSTITUTED.with(|c| c.borrow().get(f).cloned()) {
+        return r;
+    }
+    let r = f.substitute_cos();
+    SUBSTITUTED.with(|c| {
+        let mut c = c.borrow_mut();
+        if c.len() > 4096 {
+            c.clear();
+        }
+        c.insert(f.clone(), r.clone());
+    });
+    r
 }
 
 fn bound_float(b: Bound, prec: u32) -> Float {

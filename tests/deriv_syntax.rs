@@ -1,0 +1,213 @@
+//! The `.deriv` syntax: round trips, every error class with its position, and inputs that must
+//! neither panic nor hang.
+
+use brdfnorm::derivation::file::parse_file;
+use brdfnorm::derivation::syntax::{Ast, Func, MAX_DEPTH, parse_expr};
+use brdfnorm::derivation::user::check_file;
+use proptest::prelude::*;
+use rug::Rational;
+
+fn arb_ast() -> impl Strategy<Value = Ast> {
+    let leaf = prop_oneof![
+        (0i64..50).prop_map(|v| Ast::Num(Rational::from(v))),
+        (0i64..5000, 0u32..4).prop_map(|(v, k)| Ast::Num(Rational::from((v, 10i64.pow(k))))),
+        prop::sample::select(vec!["n", "t", "θ", "I", "E"]).prop_map(|s| Ast::Var(s.to_string())),
+        Just(Ast::Pi),
+    ];
+    leaf.prop_recursive(5, 40, 3, |inner| {
+        let b = |x: Ast| Box::new(x);
+        prop_oneof![
+            inner.clone().prop_map(move |x| Ast::Neg(b(x))),
+            (inner.clone(), inner.clone()).prop_map(move |(x, y)| Ast::Add(b(x), b(y))),
+            (inner.clone(), inner.clone()).prop_map(move |(x, y)| Ast::Sub(b(x), b(y))),
+            (inner.clone(), inner.clone()).prop_map(move |(x, y)| Ast::Mul(b(x), b(y))),
+            (inner.clone(), inner.clone()).prop_map(move |(x, y)| Ast::Div(b(x), b(y))),
+            (inner.clone(), inner.clone()).prop_map(move |(x, y)| Ast::Pow(b(x), b(y))),
+            (
+                inner.clone(),
+                prop::sample::select(vec![Func::Cos, Func::Sin, Func::Sqrt, Func::Exp, Func::Ln])
+            )
+                .prop_map(move |(x, f)| Ast::Call(f, b(x))),
+            (inner.clone(), inner.clone(), inner.clone()).prop_map(move |(x, l, h)| Ast::Int {
+                body: b(x),
+                var: "t".into(),
+                lo: b(l),
+                hi: b(h)
+            }),
+            inner.clone().prop_map(move |x| Ast::Hemisphere(b(x))),
+            (inner.clone(), inner.clone(), inner.clone(), any::<bool>()).prop_map(
+                move |(x, l, h, v)| Ast::Bracket {
+                    body: b(x),
+                    var: v.then(|| "t".into()),
+                    lo: b(l),
+                    hi: b(h)
+                }
+            ),
+        ]
+    })
+}
+
+proptest! {
+    /// print → parse gives the same tree.
+    #[test]
+    fn print_parse_round_trip(a in arb_ast()) {
+        let printed = a.to_string();
+        let back = parse_expr(&printed);
+        prop_assert_eq!(back.as_ref().ok(), Some(&a), "printed as {}", printed);
+    }
+
+    /// Arbitrary text never panics the parser.
+    #[test]
+    fn parser_total_on_arbitrary_text(s in "\\PC{0,60}") {
+        let _ = parse_expr(&s);
+        let _ = parse_file(format!("n: real\nE = {s}\n").as_bytes());
+    }
+}
+
+#[test]
+fn unicode_and_ascii_spellings_agree() {
+    let pairs = [
+        (
+            "∫_0^{π/2} cos^n θ sin θ dθ",
+            "int(cos(theta)^n*sin(theta), theta, 0, pi/2)",
+        ),
+        ("2π·(n+1)", "2*pi*(n+1)"),
+        ("−√2", "-sqrt(2)"),
+        ("[t²]_{t=0}^{1}", "[t^2]_{t=0}^{1}"),
+    ];
+    for (u, a) in pairs {
+        assert_eq!(parse_expr(u).unwrap(), parse_expr(a).unwrap(), "{u} vs {a}");
+    }
+}
+
+#[test]
+fn parse_errors_point_at_the_character() {
+    let cases: &[(&str, usize, &str)] = &[
+        ("(n+2", 5, "expected ')', found the end of the line"),
+        (
+            "n + * 2",
+            5,
+            "expected a number, a name, '(' or an integral, found '*'",
+        ),
+        ("2 $ 3", 3, "unexpected character '$'"),
+        (
+            "tan(n)",
+            1,
+            "unknown function 'tan'; known: cos, sin, sqrt, exp, ln",
+        ),
+        (
+            "∫_0^inf t dt",
+            5,
+            "infinite bounds are not supported: the lobes' integrals are over finite intervals",
+        ),
+        (
+            "∫_0^1 t",
+            8,
+            "expected the differential (dθ, dt, dφ) closing the integral, found the end of the line",
+        ),
+        ("[t]_0", 6, "expected '^', found the end of the line"),
+        (
+            "n )",
+            3,
+            "expected an operator or the end of the line, found ')'",
+        ),
+        // Found by the fuzzer: a function name used as a variable, printed as a call.
+        ("cos ln", 5, "'ln' is a function, not a value: write ln(…)"),
+    ];
+    for &(src, col, msg) in cases {
+        let e = parse_expr(src).unwrap_err();
+        assert_eq!((e.column, e.message.as_str()), (col, msg), "{src}");
+    }
+    let deep = format!(
+        "{}n{}",
+        "(".repeat(MAX_DEPTH + 10),
+        ")".repeat(MAX_DEPTH + 10)
+    );
+    assert!(
+        parse_expr(&deep)
+            .unwrap_err()
+            .message
+            .contains("nested more than 200 levels")
+    );
+}
+
+#[test]
+fn file_errors_name_the_problem_and_the_line() {
+    let err = |s: &[u8]| parse_file(s).unwrap_err();
+    assert!(err(b"").message.starts_with("no derivation found"));
+    assert!(
+        err(b"# only a comment\n")
+            .message
+            .starts_with("no derivation found")
+    );
+    assert!(err(b"n: real\n").message.starts_with("no claims"));
+    let e = err(b"n: complex\nE = 1\n");
+    assert_eq!((e.line, e.column), (1, 1));
+    assert!(
+        e.message
+            .starts_with("expected a header such as 'n: integer >= 0'")
+    );
+    let e = err(b"x: real\n");
+    assert_eq!(e.message, "the exponent must be called n, found 'x'");
+    let e = err(b"n: real\n= 1\n");
+    assert_eq!(e.line, 2);
+    assert!(
+        e.message
+            .starts_with("a continuation '= …' before any claim")
+    );
+    let e = err(b"n: real\nE = 1\nE = 2\n");
+    assert_eq!(
+        (e.line, e.message.as_str()),
+        (3, "the claim 'E' is already defined")
+    );
+    let e = err(b"n: real\nE = (1 +\n");
+    assert_eq!((e.line, e.column), (2, 9));
+    let e = err(b"n: real\nE = 1\n  = \xff\xfe\n");
+    assert_eq!(e.line, 3);
+    assert!(e.message.starts_with("the file is not valid UTF-8"));
+    let long = format!("n: real\nE = {}1\n", "1+".repeat(600_000));
+    let e = err(long.as_bytes());
+    assert_eq!(
+        e.message,
+        "line 2 has 1200005 bytes; at most 100000 are accepted"
+    );
+    let huge = vec![b'#'; 11 << 20];
+    assert!(
+        err(&huge)
+            .message
+            .starts_with("the file has 11534336 bytes; at most 10485760 are accepted")
+    );
+    let e = err(b"n: real\n2x = 1\n");
+    assert!(e.message.starts_with("expected a claim name before '='"));
+}
+
+fn verdicts(src: &str) -> brdfnorm::derivation::user::FileReport {
+    check_file(
+        "test.deriv",
+        &parse_file(src.as_bytes()).unwrap(),
+        (0, 8),
+        20,
+    )
+}
+
+#[test]
+fn hard_inputs_get_a_verdict_not_a_hang() {
+    // A huge exponent is outside the class (exponents are bounded) and is checked numerically.
+    let r = verdicts("n: real > 0\nA = int(t^(1000000000 n), t, 0, 1)\n  = 1/(1000000000 n + 1)\n");
+    assert!(r.holds, "{:?}", r.lines[1].report);
+    // Reversed bounds are a sign, not an error.
+    let r = verdicts("n: real > -1\nA = int(t^n, t, 1, 0)\n  = -1/(n+1)\n");
+    assert!(r.holds && r.lines[1].report.symbolic == "proved");
+    // An unknown name cannot be checked: it is reported, never guessed.
+    let r = verdicts("n: real\nA = x + 1\n  = 2\n");
+    assert!(!r.holds);
+    assert!(
+        r.lines[1].report.symbolic.contains("unknown name 'x'"),
+        "{}",
+        r.lines[1].report.symbolic
+    );
+    // Integer domains check integers only.
+    let r = verdicts("n: integer >= 0\nA = 2^n\n  = 2^n * 1\n");
+    assert!(r.holds);
+    assert_eq!(r.exact_range, (0, 8));
+}
