@@ -64,6 +64,19 @@ proptest! {
     }
 }
 
+/// Found by the fuzzer: printing must not nest deeper than the input, or a legal input near the
+/// depth limit would print as one beyond it.
+#[test]
+fn printing_does_not_deepen_nesting() {
+    for src in [
+        format!("{}x", "-".repeat(150)),
+        format!("2^{}", "-2^".repeat(60) + "n"),
+    ] {
+        let a = parse_expr(&src).unwrap();
+        assert_eq!(parse_expr(&a.to_string()).unwrap(), a, "{src}");
+    }
+}
+
 #[test]
 fn unicode_and_ascii_spellings_agree() {
     let pairs = [

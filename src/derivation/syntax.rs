@@ -679,6 +679,15 @@ fn terminating_decimal(v: &Rational) -> Option<String> {
     Some(format!("{int}.{frac}"))
 }
 
+/// Whether an exponent reads back without parentheses: a primary, a power, or a negation of one
+/// (`2^-n`, `t^n^2`).
+fn plain_exponent(b: &Ast) -> bool {
+    match b {
+        Ast::Neg(x) => plain_exponent(x),
+        other => prec(other) >= 4,
+    }
+}
+
 fn prec(a: &Ast) -> u8 {
     match a {
         Ast::Add(..) | Ast::Sub(..) => 1,
@@ -716,8 +725,13 @@ impl fmt::Display for Ast {
             Ast::Var(s) => f.write_str(s),
             Ast::Pi => f.write_str("π"),
             Ast::Neg(a) => {
+                // "--x" rather than "-(-x)": parentheses would nest deeper than the input did.
                 f.write_str("-")?;
-                wrap(f, a, 4)
+                if matches!(a.as_ref(), Ast::Neg(_)) {
+                    write!(f, "{a}")
+                } else {
+                    wrap(f, a, 4)
+                }
             }
             Ast::Add(a, b) => {
                 wrap(f, a, 1)?;
@@ -742,10 +756,10 @@ impl fmt::Display for Ast {
             Ast::Pow(a, b) => {
                 wrap(f, a, 5)?;
                 f.write_str("^")?;
-                if prec(b) < 5 {
-                    write!(f, "({b})")
-                } else {
+                if plain_exponent(b) {
                     write!(f, "{b}")
+                } else {
+                    write!(f, "({b})")
                 }
             }
             Ast::Call(func, a) => write!(f, "{}({a})", func.name()),
