@@ -38,6 +38,20 @@ fn step(subject: &str, expr: Expr, rule: Rule, note: impl Into<String>) -> Step 
     }
 }
 
+/// The first two steps of every chain: the energy as a hemisphere integral, and in spherical
+/// coordinates (the integrand then carries the sin θ of dω).
+fn opening(lobe: &Integrand, integrand: &Integrand, note: String) -> Vec<Step> {
+    vec![
+        step("E", Expr::Hemisphere(lobe.clone()), Rule::Definition, note),
+        step(
+            "E",
+            Expr::Double(integrand.clone()),
+            Rule::SphericalCoordinates,
+            "",
+        ),
+    ]
+}
+
 /// The built-in derivation of a lobe.
 ///
 /// # Errors
@@ -64,26 +78,17 @@ fn phong(w: Affine, lobe_text: &str) -> Result<Vec<Step>, OutOfClass> {
         hi: Bound::HalfPi,
     };
     let named = Expr::Named("Iₙ".into(), Box::new(i_n.clone()));
-    let mut steps = vec![
-        step(
-            "E",
-            Expr::Hemisphere(lobe.clone()),
-            Rule::Definition,
-            format!("lobe {lobe_text} at L = N (R = N, R·V = cos θ)"),
-        ),
-        step(
-            "E",
-            Expr::Double(integrand.clone()),
-            Rule::SphericalCoordinates,
-            "",
-        ),
-        step(
-            "E",
-            Expr::prod(vec![Expr::c(two_pi()), named.clone()]),
-            Rule::AzimuthIntegral,
-            format!("Iₙ := {i_n}"),
-        ),
-    ];
+    let mut steps = opening(
+        &lobe,
+        &integrand,
+        format!("lobe {lobe_text} at L = N (R = N, R·V = cos θ)"),
+    );
+    steps.extend([step(
+        "E",
+        Expr::prod(vec![Expr::c(two_pi()), named.clone()]),
+        Rule::AzimuthIntegral,
+        format!("Iₙ := {i_n}"),
+    )]);
     // Iₙ by parts with f = cos^w θ, g′ = sin θ.
     let (boundary, rest) = integrate_by_parts(&lobe, &sin, &mut sides)?;
     let ibp = Expr::minus(
@@ -174,33 +179,20 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
     } else {
         "cos^n(θ/2)"
     };
-    let mut steps = vec![
-        step(
-            "E",
-            Expr::Hemisphere(lobe.clone()),
-            Rule::Definition,
-            format!("lobe {text} at L = N: θₕ = θ/2"),
-        ),
-        step(
-            "E",
-            Expr::Double(integrand.clone()),
-            Rule::SphericalCoordinates,
-            "",
-        ),
-        step(
-            "E",
-            Expr::prod(vec![
-                pi2.clone(),
-                Expr::Integral {
-                    f: integrand.clone(),
-                    lo: Bound::Zero,
-                    hi: Bound::HalfPi,
-                },
-            ]),
-            Rule::AzimuthIntegral,
-            "",
-        ),
-    ];
+    let mut steps = opening(&lobe, &integrand, format!("lobe {text} at L = N: θₕ = θ/2"));
+    steps.extend([step(
+        "E",
+        Expr::prod(vec![
+            pi2.clone(),
+            Expr::Integral {
+                f: integrand.clone(),
+                lo: Bound::Zero,
+                hi: Bound::HalfPi,
+            },
+        ]),
+        Rule::AzimuthIntegral,
+        "",
+    )]);
     let halved = integrand.half_angle();
     steps.push(step(
         "E",
