@@ -303,12 +303,18 @@ impl Expr {
             }
             Expr::Bracket { f, lo, hi } => {
                 let at = |b: Bound| -> Result<ExactVal, NotApplicable> {
-                    let mut s = Sides::new();
-                    let c = f.at(b, &mut s).map_err(|e| NotApplicable::Outside(e.0))?;
+                    let value = memo(&BRACKETS, &(f.clone(), b), || {
+                        let mut s = Sides::new();
+                        f.at(b, &mut s).map(|c| (c, s))
+                    });
+                    let (c, s) = value
+                        .as_ref()
+                        .as_ref()
+                        .map_err(|e| NotApplicable::Outside(e.0.clone()))?;
                     if !s.admits(&Rational::from(n)) {
                         return Err(NotApplicable::Diverges(n.to_string()));
                     }
-                    ExactVal::from_closed(&c, n)
+                    ExactVal::from_closed(c, n)
                 };
                 at(*hi)?.add(&at(*lo)?.neg())
             }
@@ -494,12 +500,11 @@ fn integral_exact(f: &Integrand, lo: Bound, hi: Bound, n: i64) -> Result<ExactVa
         (Var::Theta, Bound::HalfPi, Bound::Zero)
         | (Var::T, Bound::One, Bound::Zero)
         | (Var::Phi, Bound::TwoPi, Bound::Zero) => Ok(integral_exact(f, hi, lo, n)?.neg()),
-        (Var::Theta, Bound::Zero, Bound::HalfPi) => integral_exact(
-            &substituted(f).map_err(outside)?,
-            Bound::Zero,
-            Bound::One,
-            n,
-        ),
+        (Var::Theta, Bound::Zero, Bound::HalfPi) => {
+            let t = substituted(f);
+            let t = t.as_ref().as_ref().map_err(|e| outside(e.clone()))?;
+            integral_exact(t, Bound::Zero, Bound::One, n)
+        }
         (Var::Phi, Bound::Zero, Bound::TwoPi) => {
             let mut acc = ExactVal::default();
             for (p, c) in f.terms() {
@@ -562,25 +567,36 @@ fn integral_exact(f: &Integrand, lo: Bound, hi: Bound, n: i64) -> Result<ExactVa
     }
 }
 
+type Memo<K, V> = std::cell::RefCell<std::collections::HashMap<K, std::rc::Rc<V>>>;
+
 thread_local! {
-    /// t = cos θ applied once per integrand, not once per exponent of a sweep.
-    static SUBSTITUTED: std::cell::RefCell<std::collections::HashMap<Integrand, Result<Integrand, OutOfClass>>> =
-        std::cell::RefCell::new(std::collections::HashMap::new());
+    /// The n-independent symbolic work of an exact evaluation — t = cos θ, the bracket's value as a
+    /// constant in n — done once per integrand and thread, not once per exponent of a sweep.
+    static SUBSTITUTED: Memo<Integrand, Result<Integrand, OutOfClass>> = Memo::default();
+    static BRACKETS: Memo<(Integrand, Bound), Result<(Closed, Sides), OutOfClass>> = Memo::default();
 }
 
-fn substituted(f: &Integrand) -> Result<Integrand, OutOfClass> {
-    if let Some(r) = SUBSTITUTED.with(|c| c.borrow().get(f).cloned()) {
-        return r;
+fn memo<K: std::hash::Hash + Eq + Clone, V>(
+    cell: &'static std::thread::LocalKey<Memo<K, V>>,
+    key: &K,
+    compute: impl FnOnce() -> V,
+) -> std::rc::Rc<V> {
+    if let Some(v) = cell.with(|c| c.borrow().get(key).cloned()) {
+        return v;
     }
-    let r = f.substitute_cos();
-    SUBSTITUTED.with(|c| {
+    let v = std::rc::Rc::new(compute());
+    cell.with(|c| {
         let mut c = c.borrow_mut();
         if c.len() > 4096 {
             c.clear();
         }
-        c.insert(f.clone(), r.clone());
+        c.insert(key.clone(), v.clone());
     });
-    r
+    v
+}
+
+fn substituted(f: &Integrand) -> std::rc::Rc<Result<Integrand, OutOfClass>> {
+    memo(&SUBSTITUTED, f, || f.substitute_cos())
 }
 
 fn bound_float(b: Bound, prec: u32) -> Float {
