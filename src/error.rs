@@ -49,6 +49,16 @@ pub enum Error {
     /// A digit count outside the supported interval.
     #[error("digits = {0} is out of range: ask for 1 to {max} significant digits", max = crate::numeric::precision::MAX_DIGITS)]
     DigitsOutOfRange(u64),
+    /// A digit count beyond what a particular command supports.
+    #[error("digits = {digits} is out of range for {what}: ask for 1 to {max}")]
+    DigitsLimit {
+        /// Requested digits.
+        digits: u64,
+        /// The command.
+        what: &'static str,
+        /// The largest supported.
+        max: u64,
+    },
     /// The Ziv loop gave up (never expected for the values of this crate, which are transcendental).
     #[error("could not decide the rounding to {digits} digits below {max_prec} bits of precision")]
     RoundingUndecided {

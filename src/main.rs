@@ -206,15 +206,19 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
             json,
         } => {
             let range = verify::parse_range(&n)?;
-            if range.0.unsigned_abs().max(range.1.unsigned_abs()) > 100_000 {
+            if range.0.unsigned_abs().max(range.1.unsigned_abs()) > 20_000 {
                 return Err(brdfnorm::Error::ExponentOutOfRange {
                     n,
                     what: "check --n",
-                    max: 100_000,
+                    max: 20_000,
                 });
             }
             if digits == 0 || digits > 1000 {
-                return Err(brdfnorm::Error::DigitsOutOfRange(digits));
+                return Err(brdfnorm::Error::DigitsLimit {
+                    digits,
+                    what: "check",
+                    max: 1000,
+                });
             }
             let mut reports = Vec::new();
             let mut texts = Vec::new();
@@ -224,9 +228,11 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
                     .map_err(|e| brdfnorm::Error::Io(format!("cannot read {name}: {e}")))?;
                 let parsed = brdfnorm::derivation::file::parse_file(&bytes)
                     .map_err(|e| brdfnorm::Error::Parse(render_parse_error(&name, &e)))?;
+                let bar = spinner(format!("checking {name}"), json);
                 reports.push(brdfnorm::derivation::user::check_file(
                     &name, &parsed, range, digits,
                 ));
+                bar.finish_and_clear();
                 texts.push(String::from_utf8_lossy(&bytes).into_owned());
             }
             let ok = reports.iter().all(|r| r.holds);
@@ -265,7 +271,10 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
                     e.factor().to_string()
                 }
             } else {
-                brdfnorm::digits(lobe, quantity, &n, digits)?.to_string()
+                let bar = spinner(format!("computing {digits} digits"), digits < 100_000);
+                let d = brdfnorm::digits(lobe, quantity, &n, digits);
+                bar.finish_and_clear();
+                d?.to_string()
             };
             print_out(&(line + "\n"));
             Ok(0)
@@ -297,6 +306,17 @@ fn print_out(s: &str) {
     let mut out = std::io::stdout().lock();
     // A closed pipe (e.g. `| head`) is not an error worth a panic.
     let _ = out.write_all(s.as_bytes()).and_then(|()| out.flush());
+}
+
+/// A spinner on a terminal for work of unknown length; nothing when piped or `quiet`.
+fn spinner(msg: String, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new_spinner();
+    bar.set_message(msg);
+    bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    bar
 }
 
 /// A progress bar on a terminal, nothing when piped or with --json.

@@ -265,5 +265,16 @@ fn check_reports_unreadable_and_unparsable_files_with_exit_2() {
     );
     let o = brdfnorm(&["check", bad.to_str().unwrap(), "--digits", "0"]);
     assert_eq!(o.status.code(), Some(2));
+    let o = brdfnorm(&["check", bad.to_str().unwrap(), "--digits", "5000"]);
+    assert_eq!(
+        stderr(&o),
+        "brdfnorm: digits = 5000 is out of range for check: ask for 1 to 1000\n"
+    );
+    let o = brdfnorm(&["check", bad.to_str().unwrap(), "--n", "0..=50000"]);
+    assert!(
+        stderr(&o).contains("check --n supports |n| ≤ 20000"),
+        "{}",
+        stderr(&o)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
