@@ -219,6 +219,19 @@ fn hard_inputs_get_a_verdict_not_a_hang() {
         "{}",
         r.lines[1].report.symbolic
     );
+    // Outside the symbolic class (an exponent quadratic in n) but exact once n is fixed.
+    let r =
+        verdicts("n: integer >= 0\nA = int(t^(n*n), t, 0, 1)\n  = 1/(n*n + 1)\n  = 1/(n^2 + 2)\n");
+    assert_eq!(
+        r.lines[1].report.strength,
+        brdfnorm::derivation::check::Strength::Exact
+    );
+    assert_eq!(r.lines[1].report.exact_checked, 9);
+    let w = r.lines[2].report.witness.as_ref().unwrap();
+    assert_eq!(
+        (w.n.as_str(), w.lhs.as_str(), w.rhs.as_str()),
+        ("0", "1", "1/2")
+    );
     // Integer domains check integers only.
     let r = verdicts("n: integer >= 0\nA = 2^n\n  = 2^n * 1\n");
     assert!(r.holds);

@@ -230,14 +230,97 @@ fn numeric_only(
             }
         }
     }
+    // Exact at each integer n: with n fixed, exponents such as n² become constants and the line
+    // may fall in the class after all.
+    let mut exact_failed = false;
+    if rep.witness.is_none() {
+        let (lo, hi) = cfg.exact;
+        for n in lo..=hi {
+            if !domain.contains(&Rational::from(n)) {
+                continue;
+            }
+            let (Ok(x), Ok(y)) = (lower_at(a, n, defs), lower_at(b, n, defs)) else {
+                continue;
+            };
+            if let (Ok(x), Ok(y)) = (x.eval_exact(n), y.eval_exact(n)) {
+                rep.exact_checked += 1;
+                if x != y {
+                    exact_failed = true;
+                    rep.witness = Some(Witness {
+                        n: n.to_string(),
+                        lhs: x.to_string(),
+                        rhs: y.to_string(),
+                    });
+                    break;
+                }
+            }
+        }
+    }
+    let failed = failed || exact_failed;
     rep.holds = !failed;
-    rep.strength = if failed || rep.numeric_checked == 0 {
+    rep.strength = if failed {
         Strength::Unchecked
-    } else {
+    } else if rep.exact_checked > 0 {
+        Strength::Exact
+    } else if rep.numeric_checked > 0 {
         Strength::Numeric
+    } else {
+        Strength::Unchecked
     };
-    if rep.numeric_checked == 0 && !failed {
+    if rep.exact_checked == 0 && rep.numeric_checked == 0 && !failed {
         rep.holds = false;
         rep.symbolic = format!("{}; no check could be made", rep.symbolic);
+    }
+}
+
+/// The expression with n replaced by the integer `n`, lowered into the class (claims likewise).
+fn lower_at(
+    a: &Ast,
+    n: i64,
+    defs: &HashMap<String, Ast>,
+) -> Result<crate::symbolic::Expr, crate::symbolic::OutOfClass> {
+    let mut names = Names::new();
+    loop {
+        let before = names.len();
+        for (k, d) in defs {
+            if names.contains_key(k) {
+                continue;
+            }
+            if let Ok(e) = lower(&subst_n(d, n), &names) {
+                names.insert(k.clone(), e);
+            }
+        }
+        if names.len() == before {
+            break;
+        }
+    }
+    lower(&subst_n(a, n), &names)
+}
+
+fn subst_n(a: &Ast, n: i64) -> Ast {
+    let r = |x: &Ast| Box::new(subst_n(x, n));
+    match a {
+        Ast::Var(v) if v == "n" => Ast::Num(Rational::from(n)),
+        Ast::Num(_) | Ast::Var(_) | Ast::Pi => a.clone(),
+        Ast::Neg(x) => Ast::Neg(r(x)),
+        Ast::Add(x, y) => Ast::Add(r(x), r(y)),
+        Ast::Sub(x, y) => Ast::Sub(r(x), r(y)),
+        Ast::Mul(x, y) => Ast::Mul(r(x), r(y)),
+        Ast::Div(x, y) => Ast::Div(r(x), r(y)),
+        Ast::Pow(x, y) => Ast::Pow(r(x), r(y)),
+        Ast::Call(f, x) => Ast::Call(*f, r(x)),
+        Ast::Int { body, var, lo, hi } => Ast::Int {
+            body: r(body),
+            var: var.clone(),
+            lo: r(lo),
+            hi: r(hi),
+        },
+        Ast::Hemisphere(x) => Ast::Hemisphere(r(x)),
+        Ast::Bracket { body, var, lo, hi } => Ast::Bracket {
+            body: r(body),
+            var: var.clone(),
+            lo: r(lo),
+            hi: r(hi),
+        },
     }
 }
