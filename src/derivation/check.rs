@@ -123,6 +123,48 @@ pub struct StepReport {
 }
 
 impl StepReport {
+    /// Counts a numeric comparison at `p`: whether a and b agree to `digits` significant digits,
+    /// recording the first disagreement as the witness.
+    pub(crate) fn numeric_agree(
+        &mut self,
+        p: &Rational,
+        a: &Float,
+        b: &Float,
+        digits: u64,
+    ) -> bool {
+        self.numeric_checked += 1;
+        let prec = a.prec();
+        let tol = Float::with_val(64, 10).pow(-(digits as i32));
+        let scale = Float::with_val(prec, a.abs_ref()).max(&Float::with_val(prec, b.abs_ref()));
+        let agree = Float::with_val(prec, a - b).abs() <= Float::with_val(prec, &scale * &tol);
+        if !agree && self.witness.is_none() {
+            let show = |x: &Float| x.to_string_radix(10, Some(digits as usize));
+            self.witness = Some(Witness {
+                n: p.to_string(),
+                lhs: show(a),
+                rhs: show(b),
+            });
+        }
+        agree
+    }
+
+    /// Sets the verdict: whether the step holds, and its strength — the strongest check that
+    /// confirmed it (symbolic if `proved`, else exact, else numeric).
+    pub(crate) fn settle(&mut self, holds: bool, proved: bool) {
+        self.holds = holds;
+        self.strength = if !holds {
+            Strength::Unchecked
+        } else if proved {
+            Strength::Symbolic
+        } else if self.exact_checked > 0 {
+            Strength::Exact
+        } else if self.numeric_checked > 0 {
+            Strength::Numeric
+        } else {
+            Strength::Unchecked
+        };
+    }
+
     /// A report with nothing checked yet.
     pub fn blank(number: usize, subject: &str, expr: String, rule: Rule, note: &str) -> Self {
         StepReport {
@@ -375,42 +417,19 @@ pub(crate) fn compare(rep: &mut StepReport, lhs: &Vals, rhs: &Vals, cfg: &CheckC
     }
     rep.not_applicable.sort();
     let exact_failed = rep.witness.is_some();
-    let tol = Float::with_val(64, 10).pow(-(cfg.digits as i32));
     let mut numeric_failed = false;
     for (k, p) in cfg.points.iter().enumerate() {
         if !sides.allows(p) {
             continue;
         }
         if let (Ok(a), Ok(b)) = (&lhs.numeric[k], &rhs.numeric[k]) {
-            rep.numeric_checked += 1;
-            let scale =
-                Float::with_val(a.prec(), a.abs_ref()).max(&Float::with_val(a.prec(), b.abs_ref()));
-            let diff = Float::with_val(a.prec(), a - b).abs();
-            if diff > Float::with_val(a.prec(), &scale * &tol) {
-                numeric_failed = true;
-                if rep.witness.is_none() {
-                    let show = |x: &Float| x.to_string_radix(10, Some(cfg.digits as usize));
-                    rep.witness = Some(Witness {
-                        n: p.to_string(),
-                        lhs: show(a),
-                        rhs: show(b),
-                    });
-                }
-            }
+            numeric_failed |= !rep.numeric_agree(p, a, b, cfg.digits);
         }
     }
-    rep.holds = symbolic_ok != Some(false) && !exact_failed && !numeric_failed;
-    rep.strength = if !rep.holds {
-        Strength::Unchecked
-    } else if symbolic_ok == Some(true) {
-        Strength::Symbolic
-    } else if rep.exact_checked > 0 {
-        Strength::Exact
-    } else if rep.numeric_checked > 0 {
-        Strength::Numeric
-    } else {
-        Strength::Unchecked
-    };
+    rep.settle(
+        symbolic_ok != Some(false) && !exact_failed && !numeric_failed,
+        symbolic_ok == Some(true),
+    );
 }
 
 use rug::ops::Pow;

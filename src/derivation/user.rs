@@ -9,11 +9,10 @@ use rug::{Float, Rational};
 use serde::Serialize;
 
 use super::Rule;
-use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values};
+use super::check::{CheckConfig, StepReport, Vals, Witness, compare, values};
 use super::file::{DerivFile, Domain};
 use super::lower::{Names, eval_numeric, lower};
 use super::syntax::Ast;
-use rug::ops::Pow;
 
 /// The verdict on one line.
 #[derive(Clone, Debug, Serialize)]
@@ -189,7 +188,6 @@ fn numeric_only(
     domain: &Domain,
 ) {
     rep.symbolic = "not decided (outside the symbolic class)".into();
-    let tol = Float::with_val(64, 10).pow(-(cfg.digits as i32));
     type Sides = (Rational, Result<Float, String>, Result<Float, String>);
     let results: Vec<Sides> = cfg
         .points
@@ -206,22 +204,7 @@ fn numeric_only(
     let mut failed = false;
     for (p, x, y) in results {
         match (x, y) {
-            (Ok(x), Ok(y)) => {
-                rep.numeric_checked += 1;
-                let scale =
-                    Float::with_val(prec, x.abs_ref()).max(&Float::with_val(prec, y.abs_ref()));
-                if Float::with_val(prec, &x - &y).abs() > Float::with_val(prec, &scale * &tol) {
-                    failed = true;
-                    if rep.witness.is_none() {
-                        let show = |v: &Float| v.to_string_radix(10, Some(cfg.digits as usize));
-                        rep.witness = Some(Witness {
-                            n: p.to_string(),
-                            lhs: show(&x),
-                            rhs: show(&y),
-                        });
-                    }
-                }
-            }
+            (Ok(x), Ok(y)) => failed |= !rep.numeric_agree(&p, &x, &y, cfg.digits),
             (Err(e), _) | (_, Err(e)) => {
                 if rep.symbolic.starts_with("not decided") {
                     rep.symbolic =
@@ -257,16 +240,7 @@ fn numeric_only(
         }
     }
     let failed = failed || exact_failed;
-    rep.holds = !failed;
-    rep.strength = if failed {
-        Strength::Unchecked
-    } else if rep.exact_checked > 0 {
-        Strength::Exact
-    } else if rep.numeric_checked > 0 {
-        Strength::Numeric
-    } else {
-        Strength::Unchecked
-    };
+    rep.settle(!failed, false);
     if rep.exact_checked == 0 && rep.numeric_checked == 0 && !failed {
         rep.holds = false;
         rep.symbolic = format!("{}; no check could be made", rep.symbolic);
