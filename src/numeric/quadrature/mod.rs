@@ -1,0 +1,14 @@
+//! Quadrature rules: the numeric witnesses for integrals, in f64 (as renderers compute) and at
+//! arbitrary precision (rug). Every rule reports its value, an error estimate, the number of
+//! integrand evaluations and whether it claims convergence, so that studies compare them on one
+//! footing; `tests/quadrature_rules.rs` holds every rule to its own error estimate.
+
+mod f64_rules;
+mod monte_carlo;
+mod tanh_sinh;
+
+pub use f64_rules::{
+    Estimate, gauss_kronrod, gauss_legendre, gauss_legendre_nodes, simpson, tanh_sinh_f64,
+};
+pub use monte_carlo::{Sampling, hemisphere_monte_carlo};
+pub use tanh_sinh::{Quadrature, tanh_sinh};
