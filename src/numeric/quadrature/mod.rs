@@ -4,11 +4,13 @@
 //! footing; `tests/quadrature_rules.rs` holds every rule to its own error estimate.
 
 mod f64_rules;
+mod gauss_legendre_mp;
 mod monte_carlo;
 mod tanh_sinh;
 
 pub use f64_rules::{
     Estimate, gauss_kronrod, gauss_legendre, gauss_legendre_nodes, simpson, tanh_sinh_f64,
 };
+pub use gauss_legendre_mp::{gauss_legendre_mp, gauss_legendre_nodes_mp};
 pub use monte_carlo::{Sampling, hemisphere_monte_carlo};
 pub use tanh_sinh::{Quadrature, tanh_sinh};
