@@ -6,7 +6,7 @@ use brdfnorm::derivation::builtin::energy;
 use brdfnorm::lobe::Lobe;
 use brdfnorm::lobe::float::{ExactValue, exact_approx};
 use brdfnorm::numeric::quadrature::{
-    Quadrature, gauss_legendre_mp, gauss_legendre_nodes_mp, tanh_sinh,
+    Quadrature, gauss_legendre_mp, gauss_legendre_nodes_mp, romberg_mp, tanh_sinh,
 };
 use proptest::prelude::*;
 use rug::float::Constant;
@@ -63,6 +63,7 @@ fn rules_are_honest_on_the_lobes() {
                     "gauss-legendre-96",
                     gauss_legendre_mp(&f, &zero, &one, 96, PREC, PREC - 24),
                 ),
+                ("romberg", romberg_mp(&f, &zero, &one, PREC, PREC - 24, 16)),
             ] {
                 if q.converged {
                     converged += 1;
@@ -71,7 +72,7 @@ fn rules_are_honest_on_the_lobes() {
             }
         }
     }
-    assert!(converged >= 20, "only {converged} of 32 converged");
+    assert!(converged >= 30, "only {converged} of 48 converged");
 }
 
 #[test]
@@ -105,4 +106,33 @@ proptest! {
         let diff = Float::with_val(200, &q.value - &exact).abs();
         prop_assert!(diff < Float::with_val(200, 1) >> 180, "k = {}: {}", k, diff);
     }
+}
+
+#[test]
+fn romberg_flags_an_endpoint_singularity() {
+    // ∫₀¹ t^(−1/2) dt: the trapezoid sums see f(0) = ∞.
+    let f = |t: &Float| Float::with_val(t.prec(), t.recip_sqrt_ref());
+    let q = romberg_mp(
+        &f,
+        &Float::with_val(PREC, 0),
+        &Float::with_val(PREC, 1),
+        PREC,
+        200,
+        12,
+    );
+    assert!(!q.converged);
+    // Polynomials are exact after a few levels.
+    let g = |t: &Float| Float::with_val(t.prec(), t * t) * t;
+    let q = romberg_mp(
+        &g,
+        &Float::with_val(PREC, 0),
+        &Float::with_val(PREC, 1),
+        PREC,
+        300,
+        12,
+    );
+    assert!(
+        q.converged
+            && (q.value - Float::with_val(PREC, 0.25)).abs() < Float::with_val(PREC, 1) >> 300
+    );
 }

@@ -6,6 +6,7 @@
 mod f64_rules;
 mod gauss_legendre_mp;
 mod monte_carlo;
+mod romberg_mp;
 mod tanh_sinh;
 
 pub use f64_rules::{
@@ -13,4 +14,5 @@ pub use f64_rules::{
 };
 pub use gauss_legendre_mp::{gauss_legendre_mp, gauss_legendre_nodes_mp};
 pub use monte_carlo::{Sampling, hemisphere_monte_carlo};
+pub use romberg_mp::romberg_mp;
 pub use tanh_sinh::{Quadrature, tanh_sinh};
