@@ -67,6 +67,11 @@ pub enum Error {
         /// Precision reached.
         max_prec: u64,
     },
+    /// A study method that does not exist.
+    #[error(
+        "unknown method '{0}'; expected one of: simpson, gauss-legendre, gauss-kronrod, tanh-sinh-f64, monte-carlo-uniform, monte-carlo-cosine, tanh-sinh, gauss-legendre-mp, romberg, exact, closed-form"
+    )]
+    UnknownMethod(String),
     /// A file that cannot be read.
     #[error("{0}")]
     Io(String),

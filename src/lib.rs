@@ -44,6 +44,7 @@ pub mod exact;
 pub mod lobe;
 pub mod numeric;
 pub mod report;
+pub mod study;
 pub mod symbolic;
 pub mod verify;
 

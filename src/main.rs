@@ -95,6 +95,35 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Time every way of computing J(n) = ∫₀¹ f(t) dt — the quadrature rules along their cost
+    /// ladders, the exact route and the closed form — and score the correct digits; write CSV,
+    /// JSON and SVG charts.
+    #[command(
+        after_help = "Examples:\n  brdfnorm bench\n  brdfnorm bench --lobe phong --n 1,10,100,1000 --method gauss-kronrod --method tanh-sinh-f64\n  brdfnorm bench --digits 50,100,1000 --out bench-out --json > points.json\n\nWrites DIR/points.csv, DIR/points.json, DIR/digits-vs-time-<lobe>-n<N>.svg,\nDIR/digits-vs-n-<lobe>.svg and DIR/claimed-vs-actual.svg."
+    )]
+    Bench {
+        /// Lobe (repeatable). Default: blinn-phong-brdf.
+        #[arg(long = "lobe", value_name = "LOBE", value_parser = parse_lobe)]
+        lobes: Vec<Lobe>,
+        /// Exponents, comma-separated integers ≥ 0.
+        #[arg(long, default_value = "10,1000")]
+        n: String,
+        /// Digit targets of the arbitrary-precision methods, comma-separated.
+        #[arg(long, default_value = "50,100")]
+        digits: String,
+        /// Method (repeatable). Default: all.
+        #[arg(long = "method", value_name = "METHOD")]
+        methods: Vec<String>,
+        /// Output directory.
+        #[arg(long, default_value = "bench-out")]
+        out: std::path::PathBuf,
+        /// Repeats per point (best time kept).
+        #[arg(long, default_value_t = 3)]
+        repeats: u32,
+        /// Print the points as one JSON document.
+        #[arg(long)]
+        json: bool,
+    },
     /// Print the normalization factor F(n) (or the energy E(n)) correctly rounded, or exactly.
     #[command(
         after_help = "Examples:\n  brdfnorm factor blinn-phong-brdf --n 37\n  brdfnorm factor blinn-phong-brdf --n 1 --exact      # (15/4 − 15/8·√2)/π\n  brdfnorm factor blinn-phong --n -2 --exact          # 1/(π·(4·ln 2))\n  brdfnorm factor blinn-phong-brdf --n -1.999999999999 --digits 40\n\nn is read exactly as typed (a decimal or a fraction is a rational, never rounded through f64)."
@@ -248,6 +277,116 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
             };
             print_out(&out);
             Ok(if ok { 0 } else { 1 })
+        }
+        Command::Bench {
+            lobes,
+            n,
+            digits,
+            methods,
+            out,
+            repeats,
+            json,
+        } => {
+            use brdfnorm::study::speed_accuracy::{self as sa, Method};
+            let list = |s: &str, what: &str, max: u64| -> brdfnorm::Result<Vec<u64>> {
+                s.split(',')
+                    .map(|x| {
+                        let v: u64 = x
+                            .trim()
+                            .parse()
+                            .map_err(|_| brdfnorm::Error::BadRange(format!("{what} list '{s}'")))?;
+                        if v > max {
+                            return Err(brdfnorm::Error::ExponentOutOfRange {
+                                n: v.to_string(),
+                                what: "bench",
+                                max,
+                            });
+                        }
+                        Ok(v)
+                    })
+                    .collect()
+            };
+            let ns: Vec<i64> = list(&n, "exponent", 100_000)?
+                .into_iter()
+                .map(|v| v as i64)
+                .collect();
+            let ds = list(&digits, "digits", 10_000)?;
+            if ds.contains(&0) {
+                return Err(brdfnorm::Error::DigitsLimit {
+                    digits: 0,
+                    what: "bench",
+                    max: 10_000,
+                });
+            }
+            let methods: Vec<Method> = if methods.is_empty() {
+                Method::ALL.to_vec()
+            } else {
+                methods
+                    .iter()
+                    .map(|m| m.parse())
+                    .collect::<brdfnorm::Result<_>>()?
+            };
+            let lobes = if lobes.is_empty() {
+                vec![Lobe::BlinnPhongBrdf]
+            } else {
+                lobes
+            };
+            brdfnorm::report::files::prepare_dir(&out)?;
+            let cfg = sa::Config {
+                lobes: lobes.clone(),
+                ns: ns.clone(),
+                digits: ds,
+                methods,
+                repeats: repeats.clamp(1, 100),
+            };
+            let bar = spinner("measuring".into(), json);
+            let points = sa::run(&cfg, &|| bar.inc(1));
+            bar.finish_and_clear();
+            let write =
+                |name: &str, data: &[u8]| brdfnorm::report::files::write_atomic(&out, name, data);
+            let json_doc = serde_json::to_string_pretty(&points).expect("points serialize") + "\n";
+            write("points.csv", sa::to_csv(&points).as_bytes())?;
+            write("points.json", json_doc.as_bytes())?;
+            let chart_err = |e: String| brdfnorm::Error::Io(e);
+            for &lobe in &lobes {
+                for &k in &ns {
+                    let sel: Vec<_> = points
+                        .iter()
+                        .filter(|p| p.lobe == lobe && p.n == k)
+                        .cloned()
+                        .collect();
+                    let svg = brdfnorm::report::chart::digits_vs_time(
+                        &sel,
+                        &format!("{lobe}, n = {k}: correct digits against time"),
+                    )
+                    .map_err(chart_err)?;
+                    write(&format!("digits-vs-time-{lobe}-n{k}.svg"), svg.as_bytes())?;
+                }
+                let sel: Vec<_> = points.iter().filter(|p| p.lobe == lobe).cloned().collect();
+                let svg = brdfnorm::report::chart::digits_vs_n(
+                    &sel,
+                    1e-3,
+                    &format!("{lobe}: correct digits within 1 ms, against n"),
+                )
+                .map_err(chart_err)?;
+                write(&format!("digits-vs-n-{lobe}.svg"), svg.as_bytes())?;
+            }
+            let svg = brdfnorm::report::chart::claimed_vs_actual(
+                &points,
+                "claimed against actual digits (converged runs)",
+            )
+            .map_err(chart_err)?;
+            write("claimed-vs-actual.svg", svg.as_bytes())?;
+            if json {
+                print_out(&json_doc);
+            } else {
+                print_out(&format!(
+                    "{} points written to {} (points.csv, points.json, charts)\n",
+                    points.len(),
+                    out.display()
+                ));
+            }
+            Ok(0)
         }
         Command::Factor {
             lobe,

@@ -88,7 +88,7 @@ fn factor_outputs() {
 
 #[test]
 fn help_has_worked_examples() {
-    for sub in ["verify", "factor", "derive", "check"] {
+    for sub in ["verify", "factor", "derive", "check", "bench"] {
         let o = brdfnorm(&[sub, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         assert!(stdout(&o).contains("Examples:"), "{sub}");
@@ -273,6 +273,85 @@ fn check_reports_unreadable_and_unparsable_files_with_exit_2() {
     let o = brdfnorm(&["check", bad.to_str().unwrap(), "--n", "0..=50000"]);
     assert!(
         stderr(&o).contains("check --n supports |n| ≤ 20000"),
+        "{}",
+        stderr(&o)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bench_writes_csv_json_and_charts() {
+    let dir = std::env::temp_dir().join(format!("brdfnorm-bench-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = dir.to_str().unwrap();
+    let args = [
+        "bench",
+        "--n",
+        "0,5",
+        "--digits",
+        "20",
+        "--method",
+        "gauss-kronrod",
+        "--method",
+        "tanh-sinh",
+        "--method",
+        "exact",
+        "--repeats",
+        "1",
+        "--out",
+        out,
+    ];
+    let o = brdfnorm(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(dir.join("points.csv")).unwrap();
+    assert!(csv.starts_with(
+        "method,lobe,n,digits,cost,seconds,correct_digits,claimed_digits,converged\n"
+    ));
+    assert_eq!(csv.lines().count(), 1 + 2 * (6 + 1 + 1), "{csv}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("points.json")).unwrap()).unwrap();
+    let exact = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["method"] == "exact" && p["n"] == 5)
+        .unwrap();
+    assert_eq!(exact["correct_digits"], 20.0);
+    for svg in [
+        "digits-vs-time-blinn-phong-brdf-n0.svg",
+        "digits-vs-time-blinn-phong-brdf-n5.svg",
+        "digits-vs-n-blinn-phong-brdf.svg",
+        "claimed-vs-actual.svg",
+    ] {
+        let s = std::fs::read_to_string(dir.join(svg)).unwrap();
+        assert!(s.starts_with("<svg") && s.contains("correct"), "{svg}");
+    }
+    assert!(
+        std::fs::read_dir(&dir).unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .contains(".tmp"))
+    );
+    // An output path that is a file, and an unknown method: exit 2, one line.
+    let file = dir.join("points.csv");
+    let o = brdfnorm(&[
+        "bench",
+        "--method",
+        "exact",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("it is a file, not a directory"),
+        "{}",
+        stderr(&o)
+    );
+    let o = brdfnorm(&["bench", "--method", "trapezoid", "--out", out]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("brdfnorm: unknown method 'trapezoid'"),
         "{}",
         stderr(&o)
     );

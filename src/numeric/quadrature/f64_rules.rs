@@ -217,9 +217,13 @@ pub fn gauss_kronrod(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64, max_evals
             sens = sensitivity(&mut pts);
             sens_at = pts.len();
         }
-        let error = error.max(rounding_floor(abs, evaluations, sens));
+        let floor = rounding_floor(abs, evaluations, sens);
         let target = tol * value.abs().max(f64::MIN_POSITIVE);
-        if error <= target || evaluations + 30 > max_evals {
+        // Once the truncation estimate is below the rounding floor, bisecting more cannot help: a
+        // target below the floor is out of f64's reach, and the rule says so at once.
+        let rounding_limited = error <= floor && floor > target;
+        let error = error.max(floor);
+        if error <= target || rounding_limited || evaluations + 30 > max_evals {
             return Estimate {
                 value,
                 error,

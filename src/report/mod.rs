@@ -1,5 +1,8 @@
 //! Text rendering of reports (JSON comes from their `Serialize` impls).
 
+pub mod chart;
+pub mod files;
+
 use std::fmt::Write;
 
 use crate::derivation::check::{ChainReport, StepReport, Strength};

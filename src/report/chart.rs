@@ -1,0 +1,252 @@
+//! SVG charts of the speed-against-accuracy study (plotters, SVG backend: text as SVG text, so no
+//! fonts are needed and the files are small).
+
+use plotters::prelude::*;
+
+use crate::study::speed_accuracy::{Method, Point};
+
+const PALETTE: [RGBColor; 11] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(0, 0, 0),
+];
+
+fn color(m: Method) -> RGBColor {
+    PALETTE[Method::ALL.iter().position(|&x| x == m).unwrap_or(0) % PALETTE.len()]
+}
+
+fn lighter(c: RGBColor) -> RGBColor {
+    let mix = |x: u8| ((u16::from(x) + 2 * 255) / 3) as u8;
+    RGBColor(mix(c.0), mix(c.1), mix(c.2))
+}
+
+type Chart = Result<String, String>;
+
+fn err<E: std::fmt::Display>(e: E) -> String {
+    format!("drawing a chart failed: {e}")
+}
+
+/// Correct digits against time (log scale), one curve per method (and digit target), for one
+/// lobe and n: the Pareto front of every way of getting the number.
+pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let tmin = points
+            .iter()
+            .map(|p| p.seconds)
+            .filter(|s| *s > 0.0)
+            .fold(f64::INFINITY, f64::min)
+            .max(1e-9);
+        let tmax = points
+            .iter()
+            .map(|p| p.seconds)
+            .fold(0.0, f64::max)
+            .max(tmin * 10.0);
+        let dmax = points.iter().map(|p| p.correct_digits).fold(1.0, f64::max) * 1.1;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d((tmin / 2.0..tmax * 2.0).log_scale(), 0.0..dmax)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("time (seconds, log scale; best of repeats)")
+            .x_label_formatter(&|x| format!("{x:.0e}"))
+            .y_desc("correct significant digits")
+            .draw()
+            .map_err(err)?;
+        let mut keys: Vec<(Method, Option<u64>)> =
+            points.iter().map(|p| (p.method, p.digits)).collect();
+        keys.dedup();
+        keys.sort_by_key(|k| (Method::ALL.iter().position(|&m| m == k.0), k.1));
+        keys.dedup();
+        for (m, d) in keys {
+            let mut series: Vec<(f64, f64)> = points
+                .iter()
+                .filter(|p| p.method == m && p.digits == d)
+                .map(|p| (p.seconds.max(tmin), p.correct_digits))
+                .collect();
+            series.sort_by(|a, b| a.0.total_cmp(&b.0));
+            // The second and later digit targets of a method in a lighter shade of its colour.
+            let first_d = points.iter().find(|p| p.method == m).and_then(|p| p.digits);
+            let c = if d == first_d {
+                color(m)
+            } else {
+                lighter(color(m))
+            };
+            let label = match d {
+                Some(d) => format!("{} @{d}", m.name()),
+                None => m.name().to_string(),
+            };
+            chart
+                .draw_series(LineSeries::new(series.clone(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(label)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                });
+            chart
+                .draw_series(
+                    series
+                        .into_iter()
+                        .map(|(x, y)| Circle::new((x, y), 3, c.filled())),
+                )
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// Correct digits against n for each method at a fixed time budget: the best a method achieves in
+/// at most `budget` seconds — where each method breaks down as the lobe sharpens.
+pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let ns: Vec<i64> = {
+            let mut v: Vec<i64> = points.iter().map(|p| p.n).collect();
+            v.sort();
+            v.dedup();
+            v
+        };
+        let nmax = (*ns.last().unwrap_or(&1)).max(1) as f64;
+        let dmax = points.iter().map(|p| p.correct_digits).fold(1.0, f64::max) * 1.1;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d((0.5..nmax * 2.0).log_scale(), 0.0..dmax)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .x_desc("n (log scale; n = 0 drawn at 0.5)")
+            .y_desc("correct digits within the budget")
+            .draw()
+            .map_err(err)?;
+        for m in Method::ALL {
+            let series: Vec<(f64, f64)> = ns
+                .iter()
+                .filter_map(|&n| {
+                    points
+                        .iter()
+                        .filter(|p| p.method == m && p.n == n && p.seconds <= budget)
+                        .map(|p| p.correct_digits)
+                        .reduce(f64::max)
+                        .map(|d| ((n as f64).max(0.5), d))
+                })
+                .collect();
+            if series.is_empty() {
+                continue;
+            }
+            let c = color(m);
+            chart
+                .draw_series(LineSeries::new(series.clone(), c.stroke_width(2)))
+                .map_err(err)?
+                .label(m.name())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                });
+            chart
+                .draw_series(
+                    series
+                        .into_iter()
+                        .map(|(x, y)| Circle::new((x, y), 3, c.filled())),
+                )
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// Claimed against actual correct digits: points below the diagonal claim more than they deliver.
+pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (700, 620)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let dmax = points
+            .iter()
+            .flat_map(|p| [p.correct_digits, p.claimed_digits.unwrap_or(0.0)])
+            .fold(1.0, f64::max)
+            * 1.05;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(0.0..dmax, 0.0..dmax)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("claimed digits (from the error estimate)")
+            .y_desc("actual correct digits")
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                vec![(0.0, 0.0), (dmax, dmax)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(err)?
+            .label("honest: on or above this line");
+        for m in Method::ALL {
+            let pts: Vec<(f64, f64)> = points
+                .iter()
+                .filter(|p| p.method == m && p.converged)
+                .filter_map(|p| p.claimed_digits.map(|c| (c, p.correct_digits)))
+                .collect();
+            if pts.is_empty() {
+                continue;
+            }
+            let c = color(m);
+            chart
+                .draw_series(
+                    pts.into_iter()
+                        .map(|(x, y)| Circle::new((x, y), 3, c.filled())),
+                )
+                .map_err(err)?
+                .label(m.name())
+                .legend(move |(x, y)| Circle::new((x + 9, y), 3, c.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}

@@ -1,0 +1,474 @@
+//! Speed against accuracy: every quadrature rule along its cost ladder, the exact route and the
+//! closed-form evaluation, timed (best of several repeats) and scored in correct digits against
+//! the exact value of J(n) = ∫₀¹ f(t) dt = E(n)/(2π).
+
+use std::time::Instant;
+
+use rug::float::Constant;
+use rug::ops::Pow;
+use rug::{Float, Rational};
+use serde::Serialize;
+
+use crate::derivation::builtin::energy;
+use crate::lobe::float::{ExactValue, exact_approx};
+use crate::lobe::{Exponent, Lobe, direct};
+use crate::numeric::precision::BITS_PER_DIGIT;
+use crate::numeric::quadrature::{
+    Estimate, Quadrature, Sampling, gauss_kronrod, gauss_legendre, gauss_legendre_mp,
+    hemisphere_monte_carlo, romberg_mp, simpson, tanh_sinh, tanh_sinh_f64,
+};
+
+/// A way of computing J(n).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Composite Simpson, f64.
+    Simpson,
+    /// Fixed Gauss–Legendre, f64.
+    GaussLegendre,
+    /// Adaptive G7K15, f64.
+    GaussKronrod,
+    /// Tanh–sinh, f64.
+    TanhSinhF64,
+    /// Monte Carlo over the hemisphere, uniform sampling, f64.
+    MonteCarloUniform,
+    /// Monte Carlo over the hemisphere, cosine-weighted, f64.
+    MonteCarloCosine,
+    /// Tanh–sinh at D digits (MPFR).
+    TanhSinh,
+    /// Gauss–Legendre at D digits (MPFR), nodes cached.
+    GaussLegendreMp,
+    /// Romberg at D digits (MPFR).
+    Romberg,
+    /// Direct exact integration, then rounding to D digits.
+    Exact,
+    /// The closed form, correctly rounded to D digits.
+    ClosedForm,
+}
+
+impl Method {
+    /// All methods.
+    pub const ALL: [Method; 11] = [
+        Method::Simpson,
+        Method::GaussLegendre,
+        Method::GaussKronrod,
+        Method::TanhSinhF64,
+        Method::MonteCarloUniform,
+        Method::MonteCarloCosine,
+        Method::TanhSinh,
+        Method::GaussLegendreMp,
+        Method::Romberg,
+        Method::Exact,
+        Method::ClosedForm,
+    ];
+    /// The name on the command line and in outputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Simpson => "simpson",
+            Method::GaussLegendre => "gauss-legendre",
+            Method::GaussKronrod => "gauss-kronrod",
+            Method::TanhSinhF64 => "tanh-sinh-f64",
+            Method::MonteCarloUniform => "monte-carlo-uniform",
+            Method::MonteCarloCosine => "monte-carlo-cosine",
+            Method::TanhSinh => "tanh-sinh",
+            Method::GaussLegendreMp => "gauss-legendre-mp",
+            Method::Romberg => "romberg",
+            Method::Exact => "exact",
+            Method::ClosedForm => "closed-form",
+        }
+    }
+    /// Whether the method runs in f64 (one point per rung) rather than at each requested D.
+    pub fn is_f64(self) -> bool {
+        matches!(
+            self,
+            Method::Simpson
+                | Method::GaussLegendre
+                | Method::GaussKronrod
+                | Method::TanhSinhF64
+                | Method::MonteCarloUniform
+                | Method::MonteCarloCosine
+        )
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> crate::Result<Self> {
+        Method::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| crate::Error::UnknownMethod(s.to_string()))
+    }
+}
+
+/// One measured point.
+#[derive(Clone, Debug, Serialize)]
+pub struct Point {
+    /// The method.
+    pub method: Method,
+    /// The lobe.
+    pub lobe: Lobe,
+    /// The exponent.
+    pub n: i64,
+    /// The requested digits (arbitrary-precision methods) or none (f64).
+    pub digits: Option<u64>,
+    /// The rung of the cost ladder, e.g. `k=64`, `samples=10000`.
+    pub cost: String,
+    /// Best wall time over the repeats, seconds.
+    pub seconds: f64,
+    /// Correct significant digits against the exact value (capped at what was asked for, or 17).
+    pub correct_digits: f64,
+    /// Digits the method claims (from its error estimate), if it makes a claim.
+    pub claimed_digits: Option<f64>,
+    /// Whether the method claimed convergence.
+    pub converged: bool,
+}
+
+/// What to measure.
+#[derive(Clone, Debug)]
+pub struct Config {
+    /// Lobes.
+    pub lobes: Vec<Lobe>,
+    /// Exponents (integers ≥ 0, so that the exact route applies).
+    pub ns: Vec<i64>,
+    /// Digit targets for the arbitrary-precision methods.
+    pub digits: Vec<u64>,
+    /// Methods.
+    pub methods: Vec<Method>,
+    /// Repeats per point (the best time is kept).
+    pub repeats: u32,
+}
+
+fn digits_of(rel_err: &Float, cap: f64) -> f64 {
+    if rel_err.is_zero() {
+        return cap;
+    }
+    let d = -Float::with_val(64, rel_err.log10_ref()).to_f64();
+    if d.is_nan() { 0.0 } else { d.clamp(0.0, cap) }
+}
+
+fn time<T>(repeats: u32, mut f: impl FnMut() -> T) -> (f64, T) {
+    let mut best = f64::INFINITY;
+    let mut out = None;
+    for _ in 0..repeats.max(1) {
+        let t = Instant::now();
+        let v = f();
+        best = best.min(t.elapsed().as_secs_f64());
+        out = Some(v);
+    }
+    (best, out.expect("at least one repeat"))
+}
+
+fn f64_integrand(lobe: Lobe, n: i64) -> impl Fn(f64) -> f64 {
+    let nf = n as f64;
+    move |t: f64| match lobe {
+        Lobe::Phong => t.powf(nf),
+        Lobe::PhongBrdf => t.powf(nf + 1.0),
+        Lobe::BlinnPhongBrdf => ((1.0 + t) / 2.0).powf(nf / 2.0) * t,
+        Lobe::BlinnPhong => ((1.0 + t) / 2.0).powf(nf / 2.0),
+    }
+}
+
+/// The t-form integrand at MPFR precision; integer powers for even n (no exp/log).
+fn mp_integrand(lobe: Lobe, n: i64) -> impl Fn(&Float) -> Float {
+    move |t: &Float| {
+        let p = t.prec();
+        let half = Float::with_val(p, t + 1u32) / 2u32;
+        let u = |e: i64| -> Float {
+            if e % 2 == 0 {
+                half.clone().pow(i32::try_from(e / 2).unwrap_or(i32::MAX))
+            } else {
+                half.clone().pow(Float::with_val(p, e) / 2u32)
+            }
+        };
+        match lobe {
+            Lobe::Phong => t.clone().pow(i32::try_from(n).unwrap_or(i32::MAX)),
+            Lobe::PhongBrdf => t.clone().pow(i32::try_from(n + 1).unwrap_or(i32::MAX)),
+            Lobe::BlinnPhongBrdf => u(n) * t,
+            Lobe::BlinnPhong => u(n),
+        }
+    }
+}
+
+/// The exact J(n) to `bits` bits.
+fn exact_j(lobe: Lobe, n: i64, bits: u32) -> Float {
+    let e = energy::<Rational>(lobe, n).expect("n ≥ 0 is in every domain");
+    let v = exact_approx(ExactValue::Energy(&e), bits).value().clone();
+    v / (Float::with_val(bits, Constant::Pi) * 2u32)
+}
+
+fn score_f64(e: &Estimate, exact: &Float) -> (f64, Option<f64>) {
+    let rel = Float::with_val(128, Float::with_val(128, e.value) - exact).abs() / exact;
+    let claimed = (e.error.is_finite() && e.error > 0.0)
+        .then(|| (-(e.error / e.value.abs()).log10()).clamp(0.0, 17.0));
+    (digits_of(&rel, 17.0), claimed)
+}
+
+fn score_mp(q: &Quadrature, exact: &Float, cap: f64) -> (f64, Option<f64>) {
+    let p = exact.prec();
+    let rel = Float::with_val(p, Float::with_val(p, &q.value - exact).abs() / exact);
+    let claimed = (q.error.is_finite() && !q.error.is_zero()).then(|| {
+        digits_of(
+            &Float::with_val(p, &q.error / Float::with_val(p, q.value.abs_ref())),
+            cap,
+        )
+    });
+    (digits_of(&rel, cap), claimed)
+}
+
+/// Runs the study; `progress` is called once per measured point.
+pub fn run(cfg: &Config, progress: &dyn Fn()) -> Vec<Point> {
+    let mut out = Vec::new();
+    let max_digits = cfg.digits.iter().copied().max().unwrap_or(50);
+    for &lobe in &cfg.lobes {
+        for &n in &cfg.ns {
+            let exact = exact_j(lobe, n, ((max_digits + 30) as f64 * BITS_PER_DIGIT) as u32);
+            for &m in &cfg.methods {
+                let mut push = |digits: Option<u64>,
+                                cost: String,
+                                seconds: f64,
+                                (correct, claimed): (f64, Option<f64>),
+                                converged: bool| {
+                    out.push(Point {
+                        method: m,
+                        lobe,
+                        n,
+                        digits,
+                        cost,
+                        seconds,
+                        correct_digits: correct,
+                        claimed_digits: claimed,
+                        converged,
+                    });
+                    progress();
+                };
+                if m.is_f64() {
+                    let f = f64_integrand(lobe, n);
+                    let ladder: Vec<(String, Box<dyn Fn() -> Estimate>)> = match m {
+                        Method::Simpson => (4..=16)
+                            .step_by(2)
+                            .map(|k| {
+                                (
+                                    format!("intervals={}", 1u64 << k),
+                                    Box::new({
+                                        let f = &f;
+                                        move || simpson(f, 0.0, 1.0, 1 << k, 1e-14)
+                                    })
+                                        as Box<dyn Fn() -> Estimate>,
+                                )
+                            })
+                            .collect(),
+                        Method::GaussLegendre => [4usize, 8, 16, 32, 64, 128, 256]
+                            .into_iter()
+                            .map(|k| {
+                                (
+                                    format!("k={k}"),
+                                    Box::new({
+                                        let f = &f;
+                                        move || gauss_legendre(f, 0.0, 1.0, k, 1e-14)
+                                    })
+                                        as Box<dyn Fn() -> Estimate>,
+                                )
+                            })
+                            .collect(),
+                        Method::GaussKronrod => [4i32, 6, 8, 10, 12, 14]
+                            .into_iter()
+                            .map(|d| {
+                                (
+                                    format!("tol=1e-{d}"),
+                                    Box::new({
+                                        let f = &f;
+                                        move || gauss_kronrod(f, 0.0, 1.0, 10f64.powi(-d), 100_000)
+                                    })
+                                        as Box<dyn Fn() -> Estimate>,
+                                )
+                            })
+                            .collect(),
+                        Method::TanhSinhF64 => [4i32, 6, 8, 10, 12, 14]
+                            .into_iter()
+                            .map(|d| {
+                                (
+                                    format!("tol=1e-{d}"),
+                                    Box::new({
+                                        let f = &f;
+                                        move || tanh_sinh_f64(f, 0.0, 1.0, 10f64.powi(-d))
+                                    })
+                                        as Box<dyn Fn() -> Estimate>,
+                                )
+                            })
+                            .collect(),
+                        _ => {
+                            // Monte Carlo estimates E = 2π J from the lobe as a function of cos θ.
+                            let sampling = if m == Method::MonteCarloUniform {
+                                Sampling::Uniform
+                            } else {
+                                Sampling::Cosine
+                            };
+                            [2u32, 3, 4, 5, 6]
+                                .into_iter()
+                                .map(|k| {
+                                    (
+                                        format!("samples=1e{k}"),
+                                        Box::new({
+                                            let f = &f;
+                                            move || {
+                                                let e = hemisphere_monte_carlo(
+                                                    f,
+                                                    sampling,
+                                                    10u64.pow(k),
+                                                    1,
+                                                    1e-14,
+                                                );
+                                                let s = 2.0 * std::f64::consts::PI;
+                                                Estimate {
+                                                    value: e.value / s,
+                                                    error: e.error / s,
+                                                    ..e
+                                                }
+                                            }
+                                        })
+                                            as Box<dyn Fn() -> Estimate>,
+                                    )
+                                })
+                                .collect()
+                        }
+                    };
+                    for (cost, run) in ladder {
+                        let (secs, e) = time(cfg.repeats, &*run);
+                        push(None, cost, secs, score_f64(&e, &exact), e.converged);
+                    }
+                    continue;
+                }
+                for &d in &cfg.digits {
+                    let prec = ((d + 10) as f64 * BITS_PER_DIGIT) as u32 + 32;
+                    let target = (d as f64 * BITS_PER_DIGIT) as u32;
+                    let cap = d as f64;
+                    let (zero, one) = (Float::with_val(prec, 0), Float::with_val(prec, 1));
+                    let f = mp_integrand(lobe, n);
+                    match m {
+                        Method::TanhSinh => {
+                            let (secs, q) =
+                                time(cfg.repeats, || tanh_sinh(&f, &zero, &one, prec, target));
+                            push(
+                                Some(d),
+                                format!("prec={prec}"),
+                                secs,
+                                score_mp(&q, &exact, cap),
+                                q.converged,
+                            );
+                        }
+                        Method::GaussLegendreMp => {
+                            for k in [16usize, 32, 64, 128, 256] {
+                                // Nodes are computed on the first repeat and reused: the best time is
+                                // the cached cost; the first is reported in the cost label's rung.
+                                let (secs, q) = time(cfg.repeats, || {
+                                    gauss_legendre_mp(&f, &zero, &one, k, prec, target)
+                                });
+                                push(
+                                    Some(d),
+                                    format!("k={k}"),
+                                    secs,
+                                    score_mp(&q, &exact, cap),
+                                    q.converged,
+                                );
+                            }
+                        }
+                        Method::Romberg => {
+                            for levels in [8u32, 12, 16] {
+                                let (secs, q) = time(cfg.repeats, || {
+                                    romberg_mp(&f, &zero, &one, prec, target, levels)
+                                });
+                                push(
+                                    Some(d),
+                                    format!("levels={levels}"),
+                                    secs,
+                                    score_mp(&q, &exact, cap),
+                                    q.converged,
+                                );
+                            }
+                        }
+                        Method::Exact => {
+                            let (secs, v) = time(cfg.repeats, || {
+                                let e = direct::energy::<Rational>(lobe, n).expect("in domain");
+                                crate::numeric::round_to_digits(d, 0, |p| {
+                                    Ok(exact_approx(ExactValue::Energy(&e), p))
+                                })
+                            });
+                            push(
+                                Some(d),
+                                "direct".into(),
+                                secs,
+                                (decimal_digits(v, &exact, cap, true), None),
+                                true,
+                            );
+                        }
+                        _ => {
+                            let nn = Exponent::from_integer(n);
+                            let (secs, v) = time(cfg.repeats, || {
+                                crate::digits(lobe, crate::Quantity::Energy, &nn, d)
+                            });
+                            push(
+                                Some(d),
+                                "ziv".into(),
+                                secs,
+                                (decimal_digits(v, &exact, cap, true), None),
+                                true,
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Correct digits of a decimal E (which is 2π·J) against J.
+fn decimal_digits(
+    v: crate::Result<crate::numeric::Decimal>,
+    exact_j: &Float,
+    cap: f64,
+    is_energy: bool,
+) -> f64 {
+    let Ok(d) = v else { return 0.0 };
+    let p = exact_j.prec();
+    let s = d.to_scientific();
+    let Ok(parsed) = Float::parse(&s) else {
+        return 0.0;
+    };
+    let mut x = Float::with_val(p, parsed);
+    if is_energy {
+        x /= Float::with_val(p, Constant::Pi) * 2u32;
+    }
+    let rel = Float::with_val(p, Float::with_val(p, &x - exact_j).abs() / exact_j);
+    // A correctly rounded D-digit value is within half a unit of its D-th digit, a relative error
+    // of at most 5·10^(−D): all D digits are right.
+    let half_unit = Float::with_val(p, 10).pow(-(cap as i32)) * 5u32;
+    if rel <= half_unit {
+        cap
+    } else {
+        digits_of(&rel, cap)
+    }
+}
+
+/// The points as CSV, one row each (header first).
+pub fn to_csv(points: &[Point]) -> String {
+    let mut s =
+        String::from("method,lobe,n,digits,cost,seconds,correct_digits,claimed_digits,converged\n");
+    for p in points {
+        s.push_str(&format!(
+            "{},{},{},{},{},{:.9e},{:.3},{},{}\n",
+            p.method.name(),
+            p.lobe.name(),
+            p.n,
+            p.digits.map_or(String::new(), |d| d.to_string()),
+            p.cost,
+            p.seconds,
+            p.correct_digits,
+            p.claimed_digits
+                .map_or(String::new(), |c| format!("{c:.3}")),
+            p.converged
+        ));
+    }
+    s
+}
