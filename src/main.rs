@@ -366,7 +366,9 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
                 let svg = brdfnorm::report::chart::digits_vs_n(
                     &sel,
                     1e-3,
-                    &format!("{lobe}: correct digits within 1 ms, against n"),
+                    &format!(
+                        "{lobe}: f64 rules and Monte Carlo, best digits within 1 ms, against n"
+                    ),
                 )
                 .map_err(chart_err)?;
                 write(&format!("digits-vs-n-{lobe}.svg"), svg.as_bytes())?;

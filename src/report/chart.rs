@@ -117,8 +117,10 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
     Ok(svg)
 }
 
-/// Correct digits against n for each method at a fixed time budget: the best a method achieves in
-/// at most `budget` seconds — where each method breaks down as the lobe sharpens.
+/// Correct digits against n for each f64 method (the rules a renderer would use, and Monte Carlo)
+/// at a fixed time budget: the best it achieves in at most `budget` seconds — where each breaks
+/// down as the lobe sharpens. (The arbitrary-precision methods reach their targets everywhere
+/// and would flatten this scale; their costs are in the digits-against-time charts.)
 pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
     let mut svg = String::new();
     {
@@ -131,7 +133,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
             v
         };
         let nmax = (*ns.last().unwrap_or(&1)).max(1) as f64;
-        let dmax = points.iter().map(|p| p.correct_digits).fold(1.0, f64::max) * 1.1;
+        let dmax = 17.5;
         let mut chart = ChartBuilder::on(&root)
             .caption(title, ("sans-serif", 20))
             .margin(12)
@@ -146,7 +148,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
             .y_desc("correct digits within the budget")
             .draw()
             .map_err(err)?;
-        for m in Method::ALL {
+        for m in Method::ALL.into_iter().filter(|m| m.is_f64()) {
             let series: Vec<(f64, f64)> = ns
                 .iter()
                 .filter_map(|&n| {
