@@ -30,6 +30,33 @@ fn lighter(c: RGBColor) -> RGBColor {
 
 type Chart = Result<String, String>;
 
+/// A labelled curve with its points marked, in colour `c`.
+fn line_with_points<'a, DB, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    series: Vec<(f64, f64)>,
+    c: RGBColor,
+    label: String,
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    chart
+        .draw_series(LineSeries::new(series.clone(), c.stroke_width(2)))
+        .map_err(err)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    chart
+        .draw_series(
+            series
+                .into_iter()
+                .map(|(x, y)| Circle::new((x, y), 3, c.filled())),
+        )
+        .map_err(err)?;
+    Ok(())
+}
+
 fn err<E: std::fmt::Display>(e: E) -> String {
     format!("drawing a chart failed: {e}")
 }
@@ -90,20 +117,7 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
                 Some(d) => format!("{} @{d}", m.name()),
                 None => m.name().to_string(),
             };
-            chart
-                .draw_series(LineSeries::new(series.clone(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(label)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
-            chart
-                .draw_series(
-                    series
-                        .into_iter()
-                        .map(|(x, y)| Circle::new((x, y), 3, c.filled())),
-                )
-                .map_err(err)?;
+            line_with_points(&mut chart, series, c, label)?;
         }
         chart
             .configure_series_labels()
@@ -164,20 +178,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
                 continue;
             }
             let c = color(m);
-            chart
-                .draw_series(LineSeries::new(series.clone(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(m.name())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
-            chart
-                .draw_series(
-                    series
-                        .into_iter()
-                        .map(|(x, y)| Circle::new((x, y), 3, c.filled())),
-                )
-                .map_err(err)?;
+            line_with_points(&mut chart, series, c, m.name().to_string())?;
         }
         chart
             .configure_series_labels()
