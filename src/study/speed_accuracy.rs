@@ -169,6 +169,51 @@ fn f64_integrand(lobe: Lobe, n: i64) -> impl Fn(f64) -> f64 {
     }
 }
 
+/// The cost ladder of an f64 method: (label, parameter) — intervals, nodes, 10^−tol or 10^samples.
+fn f64_ladder(m: Method) -> Vec<(String, u64)> {
+    match m {
+        Method::Simpson => (4..=16)
+            .step_by(2)
+            .map(|k| (format!("intervals={}", 1u64 << k), 1u64 << k))
+            .collect(),
+        Method::GaussLegendre => [4u64, 8, 16, 32, 64, 128, 256]
+            .into_iter()
+            .map(|k| (format!("k={k}"), k))
+            .collect(),
+        Method::GaussKronrod | Method::TanhSinhF64 => (4..=14)
+            .step_by(2)
+            .map(|d| (format!("tol=1e-{d}"), d))
+            .collect(),
+        _ => (2..=6).map(|k| (format!("samples=1e{k}"), k)).collect(),
+    }
+}
+
+/// One rung of an f64 method on ∫₀¹ f; Monte Carlo estimates E = 2π·J over the hemisphere from
+/// the lobe as a function of cos θ, so its value and error are divided by 2π.
+fn run_f64(m: Method, param: u64, f: &dyn Fn(f64) -> f64) -> Estimate {
+    let tol = |d: u64| 10f64.powi(-(d as i32));
+    match m {
+        Method::Simpson => simpson(f, 0.0, 1.0, param as usize, 1e-14),
+        Method::GaussLegendre => gauss_legendre(f, 0.0, 1.0, param as usize, 1e-14),
+        Method::GaussKronrod => gauss_kronrod(f, 0.0, 1.0, tol(param), 100_000),
+        Method::TanhSinhF64 => tanh_sinh_f64(f, 0.0, 1.0, tol(param)),
+        _ => {
+            let sampling = if m == Method::MonteCarloUniform {
+                Sampling::Uniform
+            } else {
+                Sampling::Cosine
+            };
+            let e = hemisphere_monte_carlo(f, sampling, 10u64.pow(param as u32), 1, 1e-14);
+            let s = 2.0 * std::f64::consts::PI;
+            Estimate {
+                value: e.value / s,
+                error: e.error / s,
+                ..e
+            }
+        }
+    }
+}
+
 /// The t-form integrand at MPFR precision; integer powers for even n (no exp/log).
 fn mp_integrand(lobe: Lobe, n: i64) -> impl Fn(&Float) -> Float {
     move |t: &Float| {
@@ -244,97 +289,8 @@ pub fn run(cfg: &Config, progress: &dyn Fn()) -> Vec<Point> {
                 };
                 if m.is_f64() {
                     let f = f64_integrand(lobe, n);
-                    let ladder: Vec<(String, Box<dyn Fn() -> Estimate>)> = match m {
-                        Method::Simpson => (4..=16)
-                            .step_by(2)
-                            .map(|k| {
-                                (
-                                    format!("intervals={}", 1u64 << k),
-                                    Box::new({
-                                        let f = &f;
-                                        move || simpson(f, 0.0, 1.0, 1 << k, 1e-14)
-                                    })
-                                        as Box<dyn Fn() -> Estimate>,
-                                )
-                            })
-                            .collect(),
-                        Method::GaussLegendre => [4usize, 8, 16, 32, 64, 128, 256]
-                            .into_iter()
-                            .map(|k| {
-                                (
-                                    format!("k={k}"),
-                                    Box::new({
-                                        let f = &f;
-                                        move || gauss_legendre(f, 0.0, 1.0, k, 1e-14)
-                                    })
-                                        as Box<dyn Fn() -> Estimate>,
-                                )
-                            })
-                            .collect(),
-                        Method::GaussKronrod => [4i32, 6, 8, 10, 12, 14]
-                            .into_iter()
-                            .map(|d| {
-                                (
-                                    format!("tol=1e-{d}"),
-                                    Box::new({
-                                        let f = &f;
-                                        move || gauss_kronrod(f, 0.0, 1.0, 10f64.powi(-d), 100_000)
-                                    })
-                                        as Box<dyn Fn() -> Estimate>,
-                                )
-                            })
-                            .collect(),
-                        Method::TanhSinhF64 => [4i32, 6, 8, 10, 12, 14]
-                            .into_iter()
-                            .map(|d| {
-                                (
-                                    format!("tol=1e-{d}"),
-                                    Box::new({
-                                        let f = &f;
-                                        move || tanh_sinh_f64(f, 0.0, 1.0, 10f64.powi(-d))
-                                    })
-                                        as Box<dyn Fn() -> Estimate>,
-                                )
-                            })
-                            .collect(),
-                        _ => {
-                            // Monte Carlo estimates E = 2π J from the lobe as a function of cos θ.
-                            let sampling = if m == Method::MonteCarloUniform {
-                                Sampling::Uniform
-                            } else {
-                                Sampling::Cosine
-                            };
-                            [2u32, 3, 4, 5, 6]
-                                .into_iter()
-                                .map(|k| {
-                                    (
-                                        format!("samples=1e{k}"),
-                                        Box::new({
-                                            let f = &f;
-                                            move || {
-                                                let e = hemisphere_monte_carlo(
-                                                    f,
-                                                    sampling,
-                                                    10u64.pow(k),
-                                                    1,
-                                                    1e-14,
-                                                );
-                                                let s = 2.0 * std::f64::consts::PI;
-                                                Estimate {
-                                                    value: e.value / s,
-                                                    error: e.error / s,
-                                                    ..e
-                                                }
-                                            }
-                                        })
-                                            as Box<dyn Fn() -> Estimate>,
-                                    )
-                                })
-                                .collect()
-                        }
-                    };
-                    for (cost, run) in ladder {
-                        let (secs, e) = time(cfg.repeats, &*run);
+                    for (cost, param) in f64_ladder(m) {
+                        let (secs, e) = time(cfg.repeats, || run_f64(m, param, &f));
                         push(None, cost, secs, score_f64(&e, &exact), e.converged);
                     }
                     continue;
