@@ -94,6 +94,16 @@ enum Command {
         /// Print one JSON document instead of text.
         #[arg(long)]
         json: bool,
+        /// Seed of the numeric sample points (default: drawn from the OS; printed in the report).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// The weakest check that confirms a step: symbolic, exact or numeric.
+        #[arg(long, default_value = "numeric", value_parser = ["symbolic", "exact", "numeric"])]
+        require: String,
+        /// The exponent's domain for every chain, overriding the file's: 'real > -1',
+        /// 'integer >= 0'.
+        #[arg(long, allow_hyphen_values = true)]
+        domain: Option<String>,
     },
     /// Time every way of computing J(n) = ∫₀¹ f(t) dt — the quadrature rules along their cost
     /// ladders, the exact route and the closed form — and score the correct digits; write CSV,
@@ -333,7 +343,24 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
             n,
             digits,
             json,
+            seed,
+            require,
+            domain,
         } => {
+            use brdfnorm::derivation::check::Strength;
+            let domain = match domain {
+                Some(d) => Some(
+                    brdfnorm::derivation::file::parse_domain(&d)
+                        .map_err(|m| brdfnorm::Error::Parse(format!("--domain: {m}")))?,
+                ),
+                None => None,
+            };
+            let require = match require.as_str() {
+                "symbolic" => Strength::Symbolic,
+                "exact" => Strength::Exact,
+                _ => Strength::Numeric,
+            };
+            let seed = seed.unwrap_or_else(rand::random::<u64>);
             let range = verify::parse_range(&n)?;
             if range.0.unsigned_abs().max(range.1.unsigned_abs()) > 20_000 {
                 return Err(brdfnorm::Error::ExponentOutOfRange {
@@ -355,11 +382,19 @@ fn run(cli: Cli) -> brdfnorm::Result<u8> {
                 let name = f.display().to_string();
                 let bytes = std::fs::read(f)
                     .map_err(|e| brdfnorm::Error::Io(format!("cannot read {name}: {e}")))?;
-                let parsed = brdfnorm::derivation::file::parse_file(&bytes)
-                    .map_err(|e| brdfnorm::Error::Parse(render_parse_error(&name, &e)))?;
+                let kind = brdfnorm::derivation::document::Kind::of_path(&name);
+                let parsed =
+                    brdfnorm::derivation::file::parse_document(&bytes, kind, domain.clone())
+                        .map_err(|e| brdfnorm::Error::Parse(render_parse_error(&name, &e)))?;
                 let bar = spinner(format!("checking {name}"), json);
-                reports.push(brdfnorm::derivation::user::check_file(
-                    &name, &parsed, range, digits,
+                let opt = brdfnorm::derivation::user::Options {
+                    range,
+                    digits,
+                    seed,
+                    require,
+                };
+                reports.push(brdfnorm::derivation::user::check_file_with(
+                    &name, &parsed, &opt,
                 ));
                 bar.finish_and_clear();
                 texts.push(String::from_utf8_lossy(&bytes).into_owned());

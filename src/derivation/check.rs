@@ -422,7 +422,10 @@ pub(crate) fn compare(rep: &mut StepReport, lhs: &Vals, rhs: &Vals, cfg: &CheckC
         if !sides.allows(p) {
             continue;
         }
-        if let (Ok(a), Ok(b)) = (&lhs.numeric[k], &rhs.numeric[k]) {
+        if let (Ok(a), Ok(b)) = (&lhs.numeric[k], &rhs.numeric[k])
+            && a.is_finite()
+            && b.is_finite()
+        {
             numeric_failed |= !rep.numeric_agree(p, a, b, cfg.digits);
         }
     }

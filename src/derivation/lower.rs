@@ -9,7 +9,11 @@ use rug::{Float, Rational};
 
 use super::syntax::{Ast, Func};
 use crate::numeric::quadrature::tanh_sinh;
-use crate::symbolic::{Affine, Atom, Bound, Closed, Expr, Integrand, OutOfClass, Var};
+use crate::symbolic::substitution::{
+    At, Base, Bounds, Evaluated, Form, Reduced, as_pi_multiple, as_surd, cos_pi, reduce, sin_pi,
+    surd_closed,
+};
+use crate::symbolic::{Affine, Closed, Expr, OutOfClass};
 
 /// The largest integer power expanded by repeated multiplication, and the largest constant in an
 /// exponent: bounds that keep every input's cost small.
@@ -58,91 +62,328 @@ pub fn lower(a: &Ast, names: &Names) -> Result<Expr, OutOfClass> {
             }
         }
         Ast::Call(..) => Expr::c(lower_closed(a)?),
-        Ast::Int { body, var, lo, hi } => {
-            // ∫_0^{2π} ∫_0^{π/2} f dθ dφ
-            if var == "φ"
-                && let Ast::Int {
-                    body: inner,
-                    var: v2,
-                    lo: l2,
-                    hi: h2,
-                } = body.as_ref()
-                && v2 == "θ"
-                && bound(l2)? == Bound::Zero
-                && bound(h2)? == Bound::HalfPi
-                && bound(lo)? == Bound::Zero
-                && bound(hi)? == Bound::TwoPi
-            {
-                return Ok(Expr::Double(integrand(inner, Var::Theta)?));
-            }
-            let v = var_of(var)?;
-            Expr::Integral {
-                f: integrand(body, v)?,
-                lo: bound(lo)?,
-                hi: bound(hi)?,
-            }
+        Ast::Int { body, var, lo, hi } => lower_integral(body, var, lo, hi, names)?,
+        Ast::Hemisphere(body) => {
+            // ∫_Ω f dω = ∫_0^{2π} ∫_0^{π/2} f sin θ dθ dφ
+            let theta = || Box::new(Ast::Var("θ".into()));
+            let inner = Ast::Int {
+                body: Box::new(Ast::Mul(
+                    body.clone(),
+                    Box::new(Ast::Call(Func::Sin, theta())),
+                )),
+                var: "θ".into(),
+                lo: Box::new(Ast::Num(Rational::new())),
+                hi: Box::new(Ast::Div(
+                    Box::new(Ast::Pi),
+                    Box::new(Ast::Num(Rational::from(2))),
+                )),
+            };
+            lower_integral(
+                &inner,
+                "φ",
+                &Ast::Num(Rational::new()),
+                &Ast::Mul(Box::new(Ast::Num(Rational::from(2))), Box::new(Ast::Pi)),
+                names,
+            )?
         }
-        Ast::Hemisphere(body) => Expr::Hemisphere(integrand(body, Var::Theta)?),
         Ast::Bracket { body, var, lo, hi } => {
             let v = match var {
-                Some(v) => var_of(v)?,
-                None => infer_var(body).ok_or_else(|| {
-                    out("a bracket whose variable cannot be inferred: write [F]_{t=0}^{1}")
-                })?,
+                Some(v) => v.clone(),
+                None => {
+                    let mut free = Vec::new();
+                    free_vars(body, names, &mut free);
+                    match free.as_slice() {
+                        [] => return Ok(Expr::c(Closed::zero())),
+                        [v] => v.clone(),
+                        _ => {
+                            return Err(out(format!(
+                                "a bracket in several variables ({}): write [F]_{{x=a}}^{{b}}",
+                                free.join(", ")
+                            )));
+                        }
+                    }
+                }
             };
-            Expr::Bracket {
-                f: integrand(body, v)?,
-                lo: bound(lo)?,
-                hi: bound(hi)?,
+            let form = form_of(body, &v)?;
+            if form.as_constant().is_some() {
+                return Ok(Expr::c(Closed::zero()));
             }
+            let at = |x: &Ast| -> Result<At, OutOfClass> {
+                let c = lower_closed(x).map_err(|_| out("a bound outside the class"))?;
+                point(&form, &c)
+            };
+            Expr::Evaluated(Box::new(Evaluated {
+                lo: at(lo)?,
+                hi: at(hi)?,
+                form,
+                var: v,
+            }))
         }
     })
 }
 
-fn var_of(v: &str) -> Result<Var, OutOfClass> {
-    match v {
-        "θ" => Ok(Var::Theta),
-        "t" => Ok(Var::T),
-        "φ" => Ok(Var::Phi),
-        other => Err(out(format!("integration variable '{other}'"))),
-    }
-}
-
-fn infer_var(a: &Ast) -> Option<Var> {
-    fn walk(a: &Ast, found: &mut Vec<String>) {
-        match a {
-            Ast::Var(v) if v == "t" || v == "θ" => found.push(v.clone()),
-            Ast::Neg(x) | Ast::Call(_, x) | Ast::Hemisphere(x) => walk(x, found),
-            Ast::Add(x, y) | Ast::Sub(x, y) | Ast::Mul(x, y) | Ast::Div(x, y) | Ast::Pow(x, y) => {
-                walk(x, found);
-                walk(y, found);
+/// Whether the expression mentions the variable `v` (iteratively: lines can be long).
+fn mentions(a: &Ast, v: &str) -> bool {
+    let mut stack = vec![a];
+    while let Some(x) = stack.pop() {
+        match x {
+            Ast::Var(s) if s == v => return true,
+            Ast::Num(_) | Ast::Var(_) | Ast::Pi => {}
+            Ast::Neg(y) | Ast::Call(_, y) | Ast::Hemisphere(y) => stack.push(y),
+            Ast::Add(y, z) | Ast::Sub(y, z) | Ast::Mul(y, z) | Ast::Div(y, z) | Ast::Pow(y, z) => {
+                stack.push(y);
+                stack.push(z);
             }
-            _ => {}
+            Ast::Int { body, var, lo, hi }
+            | Ast::Bracket {
+                body,
+                var: Some(var),
+                lo,
+                hi,
+            } if var == v => {
+                // Bound inside: only the bounds can mention an outer v.
+                let _ = body;
+                stack.push(lo);
+                stack.push(hi);
+            }
+            Ast::Int { body, lo, hi, .. } | Ast::Bracket { body, lo, hi, .. } => {
+                stack.push(body);
+                stack.push(lo);
+                stack.push(hi);
+            }
         }
     }
-    let mut f = Vec::new();
-    walk(a, &mut f);
-    f.dedup();
-    match f.as_slice() {
-        [v] => var_of(v).ok(),
-        _ => None,
+    false
+}
+
+/// The free names of an expression other than n and the claims, in order of appearance.
+fn free_vars(a: &Ast, names: &Names, out: &mut Vec<String>) {
+    let mut stack = vec![a];
+    while let Some(x) = stack.pop() {
+        match x {
+            Ast::Var(s) => {
+                if s != "n" && !names.contains_key(s) && !out.contains(s) {
+                    out.push(s.clone());
+                }
+            }
+            Ast::Num(_) | Ast::Pi => {}
+            Ast::Neg(y) | Ast::Call(_, y) | Ast::Hemisphere(y) => stack.push(y),
+            Ast::Add(y, z) | Ast::Sub(y, z) | Ast::Mul(y, z) | Ast::Div(y, z) | Ast::Pow(y, z) => {
+                stack.push(z);
+                stack.push(y);
+            }
+            Ast::Int { .. } | Ast::Bracket { .. } => {}
+        }
     }
 }
 
-fn bound(a: &Ast) -> Result<Bound, OutOfClass> {
-    let c = lower_closed(a).map_err(|_| out("a bound other than 0, 1, π/2, 2π"))?;
-    let pi = Closed::pi_pow(1);
-    if c.is_zero() {
-        Ok(Bound::Zero)
-    } else if c == Closed::int(1) {
-        Ok(Bound::One)
-    } else if c == pi.mul(&Closed::rational(Rational::from((1, 2)))) {
-        Ok(Bound::HalfPi)
-    } else if c == pi.mul(&Closed::int(2)) {
-        Ok(Bound::TwoPi)
-    } else {
-        Err(out(format!("the bound {c}")))
+/// ∫_lo^hi body d(var) in the class: constant factors that are values of their own (a claim,
+/// another integral) are taken outside; the rest is reduced by substitution.
+fn lower_integral(
+    body: &Ast,
+    var: &str,
+    lo: &Ast,
+    hi: &Ast,
+    names: &Names,
+) -> Result<Expr, OutOfClass> {
+    let width = || -> Result<Closed, OutOfClass> {
+        Ok(lower_closed(hi)
+            .map_err(|_| out("a bound outside the class"))?
+            .sub(&lower_closed(lo).map_err(|_| out("a bound outside the class"))?))
+    };
+    if !mentions(body, var) {
+        return Ok(Expr::prod(vec![Expr::c(width()?), lower(body, names)?]));
     }
+    let value_factor = |x: &Ast| !mentions(x, var) && lower_closed(x).is_err();
+    match body {
+        Ast::Add(x, y) => {
+            return Ok(Expr::Sum(vec![
+                lower_integral(x, var, lo, hi, names)?,
+                lower_integral(y, var, lo, hi, names)?,
+            ]));
+        }
+        Ast::Sub(x, y) => {
+            return Ok(Expr::minus(
+                lower_integral(x, var, lo, hi, names)?,
+                lower_integral(y, var, lo, hi, names)?,
+            ));
+        }
+        Ast::Neg(x) => return Ok(Expr::Neg(Box::new(lower_integral(x, var, lo, hi, names)?))),
+        Ast::Mul(x, y) if value_factor(x) => {
+            return Ok(Expr::prod(vec![
+                lower(x, names)?,
+                lower_integral(y, var, lo, hi, names)?,
+            ]));
+        }
+        Ast::Mul(x, y) if value_factor(y) => {
+            return Ok(Expr::prod(vec![
+                lower_integral(x, var, lo, hi, names)?,
+                lower(y, names)?,
+            ]));
+        }
+        Ast::Div(x, y) if value_factor(y) => {
+            return Ok(Expr::Quot(
+                Box::new(lower_integral(x, var, lo, hi, names)?),
+                Box::new(lower(y, names)?),
+            ));
+        }
+        _ => {}
+    }
+    let form = form_of(body, var)?;
+    let lo_c = lower_closed(lo).map_err(|_| out("a bound outside the class"))?;
+    let hi_c = lower_closed(hi).map_err(|_| out("a bound outside the class"))?;
+    let bounds = if form.is_angular() {
+        if form.is_polynomial_var() {
+            return Err(out(format!(
+                "an integrand mixing {var} and a cosine of {var}"
+            )));
+        }
+        let r = |c: &Closed| {
+            as_pi_multiple(c).ok_or_else(|| {
+                out(format!(
+                    "the bound {c} of an integral over an angle (the class has rational multiples of π)"
+                ))
+            })
+        };
+        Bounds::Angle(r(&lo_c)?, r(&hi_c)?)
+    } else {
+        let z = |c: &Closed| {
+            as_surd(c).ok_or_else(|| out(format!("the bound {c} (the class has a + b√2)")))
+        };
+        Bounds::Plain(z(&lo_c)?, z(&hi_c)?)
+    };
+    let parts = reduce(&form, &bounds)?;
+    Ok(Expr::Reduced(Box::new(Reduced {
+        parts,
+        form,
+        var: var.to_string(),
+        lo: lo_c,
+        hi: hi_c,
+    })))
+}
+
+/// A point of the variable of `form`: a multiple of π for an angle, a + b√2 otherwise.
+fn point(form: &Form, c: &Closed) -> Result<At, OutOfClass> {
+    if form.is_angular() {
+        as_pi_multiple(c).map(At::Angle).ok_or_else(|| {
+            out(format!(
+                "the point {c} (an angle needs a rational multiple of π)"
+            ))
+        })
+    } else {
+        as_surd(c)
+            .map(At::Plain)
+            .ok_or_else(|| out(format!("the point {c} (the class has a + b√2)")))
+    }
+}
+
+/// An integrand (or bracketed function) of the variable `v` in the class.
+fn form_of(a: &Ast, v: &str) -> Result<Form, OutOfClass> {
+    if !mentions(a, v) {
+        return lower_closed(a).map(Form::constant);
+    }
+    Ok(match a {
+        Ast::Var(s) if s == v => Form::power(Base::var(), Affine::constant(1)),
+        Ast::Neg(x) => form_of(x, v)?.neg(),
+        Ast::Add(x, y) => form_of(x, v)?.add(&form_of(y, v)?),
+        Ast::Sub(x, y) => form_of(x, v)?.add(&form_of(y, v)?.neg()),
+        Ast::Mul(x, y) => form_of(x, v)?.mul(&form_of(y, v)?),
+        Ast::Div(x, y) => form_of(x, v)?.mul(&form_of(y, v)?.recip()?),
+        Ast::Pow(b, e) => {
+            if mentions(e, v) {
+                return Err(out(format!("an exponent depending on {v}")));
+            }
+            let ex = affine(e)?;
+            check_exponent(&ex)?;
+            let base = form_of(b, v)?;
+            match base.pow(&ex) {
+                Ok(f) => f,
+                Err(e) => {
+                    // A natural power of a sum: expanded.
+                    let k = ex
+                        .as_constant()
+                        .filter(|k| *k.denom() == 1 && k.cmp0().is_ge() && **k <= MAX_INT_POWER)
+                        .and_then(|k| k.numer().to_i64())
+                        .ok_or(e)?;
+                    (0..k).fold(Form::constant(Closed::int(1)), |acc, _| acc.mul(&base))
+                }
+            }
+        }
+        Ast::Call(Func::Sqrt, x) => form_of(x, v)?.pow(&Affine::frac(0, 1, 2))?,
+        Ast::Call(f @ (Func::Cos | Func::Sin), x) => {
+            // cos(k·v) with rational k.
+            let g = form_of(x, v)?;
+            let mut it = g.terms();
+            let (Some((p, c)), None) = (it.next(), it.next()) else {
+                return Err(out(format!("{}({x}) with a shifted argument", f_name(*f))));
+            };
+            let k = c
+                .as_ratfunc()
+                .and_then(|r| r.as_constant())
+                .filter(|_| p.len() == 1 && p.get(&Base::var()) == Some(&Affine::constant(1)))
+                .ok_or_else(|| out(format!("{}({x}): the argument must be k·{v}", f_name(*f))))?;
+            let (k, sign) = if k.cmp0().is_lt() {
+                (Rational::from(-k), if *f == Func::Sin { -1 } else { 1 })
+            } else {
+                (k, 1)
+            };
+            let one = Rational::from(1);
+            let b = if *f == Func::Cos {
+                Base::Cos(Rational::new(), one, k)
+            } else {
+                Base::Sin(Rational::new(), one, k)
+            };
+            Form::power(b, Affine::constant(1)).scale(&Closed::int(sign))
+        }
+        _ => return Err(out(format!("the integrand factor {a}"))),
+    })
+}
+
+fn f_name(f: Func) -> &'static str {
+    match f {
+        Func::Cos => "cos",
+        Func::Sin => "sin",
+        Func::Sqrt => "sqrt",
+        Func::Exp => "exp",
+        Func::Ln => "ln",
+    }
+}
+
+/// The first exponent beyond the documented limits, checked on the line as written — before any
+/// n is substituted, so that 2^(100001·n) cannot pass as 2^0 at n = 0.
+///
+/// # Errors
+/// A message naming the exponent and the limit.
+pub fn check_limits(a: &Ast) -> Result<(), String> {
+    let mut stack = vec![a];
+    while let Some(x) = stack.pop() {
+        match x {
+            Ast::Num(_) | Ast::Var(_) | Ast::Pi => {}
+            Ast::Neg(y) | Ast::Call(_, y) | Ast::Hemisphere(y) => stack.push(y),
+            Ast::Pow(y, z) => {
+                if let Ok(e) = affine(z) {
+                    let big = |r: &Rational| r.clone().abs() > MAX_EXPONENT;
+                    if big(&e.a) || big(&e.b) {
+                        return Err(format!(
+                            "the exponent {e} exceeds the limit: coefficients up to {MAX_EXPONENT}"
+                        ));
+                    }
+                }
+                stack.push(y);
+                stack.push(z);
+            }
+            Ast::Add(y, z) | Ast::Sub(y, z) | Ast::Mul(y, z) | Ast::Div(y, z) => {
+                stack.push(y);
+                stack.push(z);
+            }
+            Ast::Int { body, lo, hi, .. } | Ast::Bracket { body, lo, hi, .. } => {
+                stack.push(body);
+                stack.push(lo);
+                stack.push(hi);
+            }
+        }
+    }
+    Ok(())
 }
 
 fn const_int(a: &Ast) -> Option<i64> {
@@ -170,44 +411,93 @@ fn lower_closed(a: &Ast) -> Result<Closed, OutOfClass> {
         }
         Ast::Pow(b, e) => {
             let base = lower_closed(b)?;
-            let two = Closed::int(2);
-            let half = Closed::rational(Rational::from((1, 2)));
-            if base == two || base == half {
-                let ex = affine(e)?;
+            // A positive power of two (4, 1/2, √2, 2^(1/3)) to an affine exponent.
+            if let Some(log2) = log2_of(&base)
+                && let Ok(ex) = affine(e)
+            {
                 check_exponent(&ex)?;
-                let ex = if base == two {
-                    ex
-                } else {
-                    ex.scale(&Rational::from(-1))
-                };
-                Closed::two_pow(&ex)
-            } else {
-                let k =
-                    const_int(e).ok_or_else(|| out("a constant raised to a non-integer power"))?;
-                if k.abs() > MAX_INT_POWER {
-                    return Err(out(format!("power {k} is larger than {MAX_INT_POWER}")));
-                }
-                let base = if k < 0 {
-                    base.inv_monomial()
-                        .ok_or_else(|| out("a negative power of a sum"))?
-                } else {
-                    base
-                };
-                (0..k.abs()).fold(Closed::int(1), |acc, _| acc.mul(&base))
+                return Ok(Closed::two_pow(&ex.scale(&log2)));
             }
+            let k = const_int(e).ok_or_else(|| out("a constant raised to a non-integer power"))?;
+            if k.abs() > MAX_INT_POWER {
+                return Err(out(format!("power {k} is larger than {MAX_INT_POWER}")));
+            }
+            let base = if k < 0 {
+                base.inv_monomial()
+                    .ok_or_else(|| out("a negative power of a sum"))?
+            } else {
+                base
+            };
+            (0..k.abs()).fold(Closed::int(1), |acc, _| acc.mul(&base))
         }
-        Ast::Call(Func::Sqrt, x) if lower_closed(x)? == Closed::int(2) => {
-            Closed::two_pow(&Affine::frac(0, 1, 2))
+        Ast::Call(Func::Sqrt, x) => {
+            let c = lower_closed(x)?;
+            if let Some(log2) = log2_of(&c) {
+                return Ok(Closed::two_pow(&Affine::new(Rational::new(), log2 / 2u32)));
+            }
+            let q = c
+                .as_ratfunc()
+                .and_then(|r| r.as_constant())
+                .filter(|q| q.cmp0().is_ge())
+                .ok_or_else(|| out("the square root of a constant outside the class"))?;
+            // √(s²·q′) with q′ ∈ {1, 2}.
+            for (f, extra) in [(1u32, false), (2u32, true)] {
+                let scaled = Rational::from(&q * f);
+                if scaled.numer().is_perfect_square() && scaled.denom().is_perfect_square() {
+                    let r = Rational::from((
+                        scaled.numer().clone().sqrt(),
+                        scaled.denom().clone().sqrt(),
+                    ));
+                    return Ok(if extra {
+                        // √q = √(2q)/√2 = r·2^(−1/2)
+                        Closed::rational(r).mul(&Closed::two_pow(&Affine::frac(0, -1, 2)))
+                    } else {
+                        Closed::rational(r)
+                    });
+                }
+            }
+            return Err(out(format!("√({q}) is not in Q(√2)")));
+        }
+        Ast::Call(f @ (Func::Cos | Func::Sin), x) => {
+            let c = lower_closed(x)?;
+            let r = as_pi_multiple(&c)
+                .ok_or_else(|| out("cos or sin of a constant that is not a multiple of π"))?;
+            let v = if *f == Func::Cos {
+                cos_pi(&r)
+            } else {
+                sin_pi(&r)
+            }
+            .ok_or_else(|| out(format!("cos or sin of {r}π is not in Q(√2)")))?;
+            surd_closed(&v)
         }
         _ => return Err(out("a constant outside the class")),
     })
 }
 
+/// log₂ c when c > 0 is a power of two with a rational exponent (a single basis element).
+fn log2_of(c: &Closed) -> Option<Rational> {
+    let mut it = c.terms();
+    let (b, r) = it.next()?;
+    if it.next().is_some() || b.pi != 0 || !b.two_a.is_zero() {
+        return None;
+    }
+    let q = r.as_constant()?;
+    if q.cmp0().is_le() {
+        return None;
+    }
+    let (num, den) = (q.numer(), q.denom());
+    if num.count_ones() != Some(1) || den.count_ones() != Some(1) {
+        return None;
+    }
+    let k = num.significant_bits() as i64 - den.significant_bits() as i64;
+    Some(Rational::from(k) + b.two_b.clone())
+}
+
 fn check_exponent(e: &Affine) -> Result<(), OutOfClass> {
-    let big = |r: &Rational| r.clone().abs() > MAX_EXPONENT || *r.denom() > 2;
+    let big = |r: &Rational| r.clone().abs() > MAX_EXPONENT || *r.denom() > 12;
     if big(&e.a) || big(&e.b) {
         return Err(out(format!(
-            "the exponent {e} (the class has a·n + b with half-integers up to {MAX_EXPONENT})"
+            "the exponent {e} (the class has a·n + b with denominators up to 12 and coefficients up to {MAX_EXPONENT})"
         )));
     }
     Ok(())
@@ -225,122 +515,6 @@ fn affine(a: &Ast) -> Result<Affine, OutOfClass> {
     Ok(Affine::new(get(1), get(0)))
 }
 
-/// `(1 + x)/2` with x = t or cos θ.
-fn half_one_plus(a: &Ast, v: Var) -> Option<Atom> {
-    let Ast::Div(num, two) = a else { return None };
-    if **two != Ast::Num(Rational::from(2)) {
-        return None;
-    }
-    let Ast::Add(x, y) = num.as_ref() else {
-        return None;
-    };
-    let one = Ast::Num(Rational::from(1));
-    let other = if **x == one {
-        y
-    } else if **y == one {
-        x
-    } else {
-        return None;
-    };
-    match (v, other.as_ref()) {
-        (Var::T, Ast::Var(s)) if s == "t" => Some(Atom::HalfOnePlusT),
-        (Var::Theta, Ast::Call(Func::Cos, arg)) if matches!(arg.as_ref(), Ast::Var(s) if s == "θ") => {
-            Some(Atom::HalfOnePlusCos)
-        }
-        _ => None,
-    }
-}
-
-fn atom_of(a: &Ast, v: Var) -> Option<Atom> {
-    if let Some(x) = half_one_plus(a, v) {
-        return Some(x);
-    }
-    let theta = |x: &Ast| matches!(x, Ast::Var(s) if s == "θ");
-    match (v, a) {
-        (Var::T, Ast::Var(s)) if s == "t" => Some(Atom::T),
-        (Var::Theta, Ast::Call(Func::Cos, x)) if theta(x) => Some(Atom::Cos),
-        (Var::Theta, Ast::Call(Func::Sin, x)) if theta(x) => Some(Atom::Sin),
-        (Var::Theta, Ast::Call(Func::Cos, x)) => match x.as_ref() {
-            Ast::Div(y, two) if theta(y) && **two == Ast::Num(Rational::from(2)) => {
-                Some(Atom::CosHalf)
-            }
-            Ast::Mul(half, y) if theta(y) && **half == Ast::Num(Rational::from((1, 2))) => {
-                Some(Atom::CosHalf)
-            }
-            _ => None,
-        },
-        _ => None,
-    }
-}
-
-/// An integrand in the variable `v`.
-fn integrand(a: &Ast, v: Var) -> Result<Integrand, OutOfClass> {
-    if let Ok(c) = lower_closed(a) {
-        return Ok(Integrand::constant(v, c));
-    }
-    if let Some(atom) = atom_of(a, v) {
-        return Ok(Integrand::monomial(
-            v,
-            Closed::int(1),
-            &[(atom, Affine::constant(1))],
-        ));
-    }
-    Ok(match a {
-        Ast::Neg(x) => integrand(x, v)?.neg(),
-        Ast::Add(x, y) => integrand(x, v)?.add(&integrand(y, v)?),
-        Ast::Sub(x, y) => integrand(x, v)?.add(&integrand(y, v)?.neg()),
-        Ast::Mul(x, y) => integrand(x, v)?.mul(&integrand(y, v)?),
-        Ast::Div(x, y) => {
-            let d = lower_closed(y)
-                .map_err(|_| out("division by a function of the integration variable"))?;
-            let inv = d.inv_monomial().ok_or_else(|| out("division by a sum"))?;
-            integrand(x, v)?.scale(&inv)
-        }
-        Ast::Call(Func::Sqrt, x) => power(&integrand(x, v)?, &Affine::frac(0, 1, 2))?,
-        Ast::Pow(b, e) => {
-            let ex = affine(e)?;
-            check_exponent(&ex)?;
-            power(&integrand(b, v)?, &ex)?
-        }
-        _ => return Err(out(format!("the integrand factor {a}"))),
-    })
-}
-
-/// (Π aᵢ^eᵢ)^e for a single monomial with coefficient 1 (or a constant integer power).
-fn power(base: &Integrand, e: &Affine) -> Result<Integrand, OutOfClass> {
-    let mut terms = base.terms();
-    let (Some((pows, c)), None) = (terms.next(), terms.next()) else {
-        if let Some(k) = e
-            .as_constant()
-            .filter(|k| *k.denom() == 1 && k.cmp0().is_ge() && **k <= MAX_INT_POWER)
-        {
-            let k = k.numer().to_i64().unwrap_or(0);
-            return Ok(
-                (0..k).fold(Integrand::constant(base.var(), Closed::int(1)), |acc, _| {
-                    acc.mul(base)
-                }),
-            );
-        }
-        return Err(out("a power of a sum"));
-    };
-    if !c.is_one() {
-        return Err(out("a power of a coefficient"));
-    }
-    let p: Vec<(Atom, Affine)> = pows
-        .iter()
-        .map(|(a, x)| Ok((*a, scale_affine(x, e)?)))
-        .collect::<Result<_, OutOfClass>>()?;
-    Ok(Integrand::monomial(base.var(), Closed::int(1), &p))
-}
-
-fn scale_affine(x: &Affine, e: &Affine) -> Result<Affine, OutOfClass> {
-    match (x.as_constant(), e.as_constant()) {
-        (_, Some(k)) => Ok(x.scale(k)),
-        (Some(k), None) => Ok(e.scale(k)),
-        _ => Err(out("an exponent quadratic in n")),
-    }
-}
-
 /// The numeric value of any expression at real n (names resolved to their definitions), for lines
 /// outside the class.
 ///
@@ -351,8 +525,10 @@ pub fn eval_numeric(
     n: &Rational,
     prec: u32,
     defs: &HashMap<String, Ast>,
+    free: &[(String, Float)],
 ) -> Result<Float, String> {
     let mut env: Vec<(String, Float)> = vec![("n".into(), Float::with_val(prec, n))];
+    env.extend(free.iter().cloned());
     BUDGET.with(|b| b.set(MAX_EVALUATIONS));
     eval(a, &mut env, prec, defs, 0)
 }
@@ -396,7 +572,35 @@ fn eval(
         Ast::Div(x, y) => go(x, env)? / go(y, env)?,
         Ast::Pow(x, y) => {
             let (b, e) = (go(x, env)?, go(y, env)?);
+            if b.is_sign_negative() && !b.is_zero() && !e.is_integer() {
+                return Err(format!(
+                    "a negative base to the power {}: not real",
+                    e.to_f64()
+                ));
+            }
             b.pow(&e)
+        }
+        Ast::Call(f @ (Func::Cos | Func::Sin), x) if lower_closed(x).is_ok() => {
+            // At a rational multiple of π the value is exact: cos(π/2) is 0, not a tiny number of
+            // either sign whose fractional power would be NaN.
+            let c = lower_closed(x).expect("checked");
+            let exact = as_pi_multiple(&c).and_then(|r| {
+                if *f == Func::Cos {
+                    cos_pi(&r)
+                } else {
+                    sin_pi(&r)
+                }
+            });
+            match exact {
+                Some(z) => {
+                    let (a, b) = z.float_parts(prec);
+                    a + b
+                }
+                None => {
+                    let v = go(x, env)?;
+                    if *f == Func::Cos { v.cos() } else { v.sin() }
+                }
+            }
         }
         Ast::Call(f, x) => {
             let v = go(x, env)?;
@@ -434,10 +638,16 @@ fn eval(
         Ast::Bracket { body, var, lo, hi } => {
             let v = match var {
                 Some(v) => v.clone(),
-                None => match infer_var(body) {
-                    Some(Var::T) => "t".into(),
-                    _ => "θ".into(),
-                },
+                None => {
+                    let mut free = Vec::new();
+                    free_vars(body, &Names::new(), &mut free);
+                    free.retain(|v| !defs.contains_key(v) && !env.iter().any(|(k, _)| k == v));
+                    match free.as_slice() {
+                        [v] => v.clone(),
+                        [] => return Ok(Float::with_val(prec, 0)),
+                        _ => return Err("a bracket in several variables".into()),
+                    }
+                }
             };
             let (l, h) = (go(lo, env)?, go(hi, env)?);
             env.push((v.clone(), h));

@@ -3,10 +3,12 @@
 
 pub mod builtin;
 pub mod check;
+pub mod document;
 pub mod file;
 pub mod lower;
 pub mod rules;
 pub mod syntax;
+pub(crate) mod tokens;
 pub mod user;
 
 use serde::Serialize;

@@ -21,15 +21,6 @@ use std::fmt;
 
 use rug::{Integer, Rational};
 
-/// Names that are functions or keywords, never variables.
-const RESERVED: [&str; 7] = ["cos", "sin", "sqrt", "exp", "ln", "log", "int"];
-
-const INFINITE: &str =
-    "infinite bounds are not supported: the lobes' integrals are over finite intervals";
-
-/// The deepest nesting the parser accepts (each level is a recursion).
-pub const MAX_DEPTH: usize = 200;
-
 /// A function of one argument.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Func {
@@ -116,133 +107,116 @@ pub struct ParseError {
     pub message: String,
 }
 
-#[derive(Clone, Debug, PartialEq)]
-enum Tok {
-    Num(Rational),
-    Ident(String),
-    Sym(char),
-    End,
-}
+use super::tokens::{FUNCTIONS, Tok, is_differential, tokenize};
 
-/// Canonical spelling of a variable or name.
-fn canonical_ident(s: &str) -> String {
-    match s {
-        "theta" => "θ".into(),
-        "phi" => "φ".into(),
-        "pi" => "π".into(),
-        "omega" => "ω".into(),
-        "Omega" => "Ω".into(),
-        other => other.to_string(),
-    }
-}
+const INFINITE: &str =
+    "infinite bounds are not supported: the lobes' integrals are over finite intervals";
 
-fn is_ident_char(c: char) -> bool {
-    c.is_alphanumeric() && !matches!(c, '²' | '³' | 'π')
-}
+/// The deepest nesting the parser accepts (each level is a recursion).
+pub const MAX_DEPTH: usize = 200;
 
-fn tokenize(src: &str) -> Result<Vec<(Tok, usize)>, ParseError> {
-    let chars: Vec<char> = src.chars().collect();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < chars.len() {
-        let c = chars[i];
-        let col = i + 1;
-        if c.is_whitespace() {
-            i += 1;
-            continue;
-        }
-        if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit)) {
-            let start = i;
-            while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
-                i += 1;
-            }
-            if i < chars.len() && (chars[i] == 'e' || chars[i] == 'E') {
-                let mut j = i + 1;
-                if j < chars.len() && (chars[j] == '-' || chars[j] == '+' || chars[j] == '−') {
-                    j += 1;
-                }
-                if j < chars.len() && chars[j].is_ascii_digit() {
-                    i = j;
-                    while i < chars.len() && chars[i].is_ascii_digit() {
-                        i += 1;
-                    }
-                }
-            }
-            let text: String = chars[start..i].iter().collect::<String>().replace('−', "-");
-            let v = parse_number(&text).ok_or_else(|| ParseError {
-                column: col,
-                message: format!("'{text}' is not a number"),
-            })?;
-            out.push((Tok::Num(v), col));
-            continue;
-        }
-        if c == 'π' {
-            out.push((Tok::Ident("π".into()), col));
-            i += 1;
-            continue;
-        }
-        if c.is_alphabetic() {
-            let start = i;
-            while i < chars.len() && (is_ident_char(chars[i])) {
-                i += 1;
-            }
-            let s: String = chars[start..i].iter().collect();
-            out.push((Tok::Ident(canonical_ident(&s)), col));
-            continue;
-        }
-        let sym = match c {
-            '−' => '-',
-            '·' | '×' => '*',
-            '+' | '-' | '*' | '/' | '^' | '(' | ')' | '[' | ']' | ',' | '_' | '{' | '}' | '='
-            | '∫' | '√' | '²' | '³' => c,
-            other => {
-                return Err(ParseError {
-                    column: col,
-                    message: format!("unexpected character '{other}'"),
-                });
-            }
-        };
-        out.push((Tok::Sym(sym), col));
-        i += 1;
-    }
-    out.push((Tok::End, chars.len() + 1));
-    Ok(out)
-}
+/// Sums and products with more operands than this are built as balanced trees, so that a long
+/// flat line costs recursion depth log₂ of its length in every later pass, not its length.
+const FLAT_CHAIN: usize = 16;
 
-/// Decimal (with exponent) as an exact rational, bounded so that no input builds a huge number.
-fn parse_number(s: &str) -> Option<Rational> {
-    let (mant, exp) = match s.find(['e', 'E']) {
-        Some(k) => (&s[..k], s[k + 1..].parse::<i64>().ok()?),
-        None => (s, 0),
-    };
-    if mant.matches('.').count() > 1 || mant.len() > 1000 || exp.unsigned_abs() > 1000 {
-        return None;
-    }
-    let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
-    let digits: Integer = format!("{int}{frac}").parse().ok()?;
-    let scale = exp - frac.len() as i64;
-    let p = Integer::from(Integer::u_pow_u(10, scale.unsigned_abs() as u32));
-    Some(if scale >= 0 {
-        Rational::from(digits * p)
-    } else {
-        Rational::from((digits, p))
-    })
+/// How the text is read.
+#[derive(Clone, Debug, Default)]
+pub struct Dialect {
+    /// LaTeX math: runs of Latin letters are products of one-letter variables.
+    pub latex: bool,
+    /// Names of claims that may be written with an argument, `E(n)`, meaning the claim itself.
+    pub claims: std::collections::BTreeSet<String>,
 }
-
-const D_VARS: [&str; 6] = ["dθ", "dt", "dφ", "dω", "du", "dn"];
 
 struct Parser {
     toks: Vec<(Tok, usize)>,
     pos: usize,
     depth: usize,
     advanced: bool,
+    /// Open `\left.` evaluations: inside one, `|_a^b` closes it instead of acting postfix.
+    open_evals: usize,
+    claims: std::collections::BTreeSet<String>,
 }
 
 type PResult = Result<Ast, ParseError>;
 
+/// a₁ ± a₂ ± … as a left-nested chain when short (so that printing reproduces it), balanced when
+/// long.
+fn build_sum(terms: Vec<(bool, Ast)>) -> Ast {
+    if terms.len() <= FLAT_CHAIN {
+        let mut it = terms.into_iter();
+        let (neg0, first) = it.next().expect("a sum has a first term");
+        let mut acc = if neg0 {
+            Ast::Neg(Box::new(first))
+        } else {
+            first
+        };
+        for (neg, t) in it {
+            acc = if neg {
+                Ast::Sub(Box::new(acc), Box::new(t))
+            } else {
+                Ast::Add(Box::new(acc), Box::new(t))
+            };
+        }
+        return acc;
+    }
+    let items: Vec<Ast> = terms
+        .into_iter()
+        .map(|(neg, t)| if neg { Ast::Neg(Box::new(t)) } else { t })
+        .collect();
+    balanced(items, &|a, b| Ast::Add(Box::new(a), Box::new(b)))
+}
+
+fn balanced(mut items: Vec<Ast>, join: &dyn Fn(Ast, Ast) -> Ast) -> Ast {
+    // Pairwise passes: depth ⌈log₂ len⌉, no recursion on the length.
+    while items.len() > 1 {
+        let mut next = Vec::with_capacity(items.len().div_ceil(2));
+        let mut it = items.into_iter();
+        while let Some(a) = it.next() {
+            match it.next() {
+                Some(b) => next.push(join(a, b)),
+                None => next.push(a),
+            }
+        }
+        items = next;
+    }
+    items.pop().expect("at least one item")
+}
+
+/// a₁ ·/ a₂ ·/ … likewise: a long chain is (balanced product of the numerators) / (balanced
+/// product of the denominators).
+fn build_product(factors: Vec<(bool, Ast)>) -> Ast {
+    if factors.len() <= FLAT_CHAIN {
+        let mut it = factors.into_iter();
+        let (_, mut acc) = it.next().expect("a product has a first factor");
+        for (div, f) in it {
+            acc = if div {
+                Ast::Div(Box::new(acc), Box::new(f))
+            } else {
+                Ast::Mul(Box::new(acc), Box::new(f))
+            };
+        }
+        return acc;
+    }
+    let (den, num): (Vec<_>, Vec<_>) = factors.into_iter().partition(|(d, _)| *d);
+    let mul = |a, b| Ast::Mul(Box::new(a), Box::new(b));
+    let top = balanced(num.into_iter().map(|x| x.1).collect(), &mul);
+    if den.is_empty() {
+        top
+    } else {
+        Ast::Div(
+            Box::new(top),
+            Box::new(balanced(den.into_iter().map(|x| x.1).collect(), &mul)),
+        )
+    }
+}
+
 impl Parser {
     fn peek(&self) -> &Tok {
         &self.toks[self.pos].0
+    }
+    fn peek_at(&self, k: usize) -> &Tok {
+        &self.toks[(self.pos + k).min(self.toks.len() - 1)].0
     }
     fn col(&self) -> usize {
         self.toks[self.pos].1
@@ -266,7 +240,9 @@ impl Parser {
         let found = match self.peek() {
             Tok::Num(v) => format!("the number {v}"),
             Tok::Ident(s) => format!("'{s}'"),
+            Tok::Sym('⟦') => "'\\left.'".into(),
             Tok::Sym(c) => format!("'{c}'"),
+            Tok::Frac => "'\\frac'".into(),
             Tok::End => "the end of the line".into(),
         };
         ParseError {
@@ -302,43 +278,52 @@ impl Parser {
 
     fn expr(&mut self) -> PResult {
         self.enter()?;
-        let mut a = self.term()?;
+        let mut terms = vec![(false, self.term()?)];
         loop {
             if self.eat('+') {
-                a = Ast::Add(Box::new(a), Box::new(self.term()?));
+                terms.push((false, self.term()?));
             } else if self.eat('-') {
-                a = Ast::Sub(Box::new(a), Box::new(self.term()?));
+                terms.push((true, self.term()?));
             } else {
                 break;
             }
         }
         self.depth -= 1;
-        Ok(a)
+        Ok(build_sum(terms))
     }
 
     fn starts_primary(&self) -> bool {
         match self.peek() {
-            Tok::Num(_) => true,
-            Tok::Ident(s) => !D_VARS.contains(&s.as_str()) && !is_d_var(s),
-            Tok::Sym(c) => matches!(c, '(' | '[' | '∫' | '√'),
+            Tok::Num(_) | Tok::Frac => true,
+            Tok::Ident(s) => !is_differential(s),
+            Tok::Sym(c) => matches!(c, '(' | '[' | '{' | '∫' | '∬' | '√' | '⟦'),
             Tok::End => false,
         }
     }
 
+    /// A postfix evaluation bar `|_a^b` (LaTeX `\Big|_0^1`) applies to the product before it.
+    fn at_postfix_bar(&self) -> bool {
+        self.open_evals == 0 && *self.peek() == Tok::Sym('|') && *self.peek_at(1) == Tok::Sym('_')
+    }
+
     fn term(&mut self) -> PResult {
-        let mut a = self.unary()?;
+        let mut factors = vec![(false, self.unary()?)];
         loop {
             if self.eat('*') {
-                a = Ast::Mul(Box::new(a), Box::new(self.unary()?));
+                factors.push((false, self.unary()?));
             } else if self.eat('/') {
-                a = Ast::Div(Box::new(a), Box::new(self.unary()?));
+                factors.push((true, self.unary()?));
+            } else if self.at_postfix_bar() {
+                self.bump();
+                let body = build_product(std::mem::take(&mut factors));
+                factors.push((false, self.bracket_bounds(body)?));
             } else if self.starts_primary() {
-                a = Ast::Mul(Box::new(a), Box::new(self.power()?));
+                factors.push((false, self.power()?));
             } else {
                 break;
             }
         }
-        Ok(a)
+        Ok(build_product(factors))
     }
 
     fn unary(&mut self) -> PResult {
@@ -362,17 +347,9 @@ impl Parser {
     fn exponent(&mut self, base: Ast) -> PResult {
         if self.eat('^') {
             let e = self.unary_no_juxt()?;
-            Ok(Ast::Pow(Box::new(base), Box::new(e)))
-        } else if self.eat('²') {
-            Ok(Ast::Pow(
-                Box::new(base),
-                Box::new(Ast::Num(Rational::from(2))),
-            ))
-        } else if self.eat('³') {
-            Ok(Ast::Pow(
-                Box::new(base),
-                Box::new(Ast::Num(Rational::from(3))),
-            ))
+            let p = Ast::Pow(Box::new(base), Box::new(e));
+            // x^a^b is x^(a^b) — already read by the exponent itself.
+            Ok(p)
         } else {
             Ok(base)
         }
@@ -383,10 +360,12 @@ impl Parser {
         self.enter()?;
         let r = if self.eat('-') {
             Ast::Neg(Box::new(self.unary_no_juxt()?))
+        } else if self.eat('+') {
+            self.unary_no_juxt()?
         } else if self.eat('{') {
             let e = self.expr()?;
             self.expect('}')?;
-            e
+            self.exponent(e)?
         } else {
             let p = self.primary()?;
             self.exponent(p)?
@@ -404,6 +383,8 @@ impl Parser {
             let e = self.expr()?;
             self.expect(')')?;
             Ok(e)
+        } else if *self.peek() == Tok::Frac {
+            self.primary()
         } else {
             let neg = self.eat('-');
             let p = self.primary_atom()?;
@@ -419,12 +400,16 @@ impl Parser {
                 column: col,
                 message: INFINITE.into(),
             }),
-            Tok::Ident(s) if RESERVED.contains(&s.as_str()) => Err(ParseError {
+            Tok::Ident(s) if FUNCTIONS.contains(&s.as_str()) || s == "int" => Err(ParseError {
                 column: col,
                 message: format!("'{s}' is a function, not a value: write {s}(…)"),
             }),
             Tok::Num(v) => Ok(Ast::Num(v)),
             Tok::Ident(s) if s == "π" => Ok(Ast::Pi),
+            Tok::Ident(s) if is_differential(&s) => {
+                self.back();
+                Err(self.err("a value"))
+            }
             Tok::Ident(s) => Ok(Ast::Var(s)),
             _ => {
                 self.back();
@@ -440,11 +425,66 @@ impl Parser {
         r
     }
 
+    /// `{…}` or one token: the arguments of `\frac`.
+    fn group(&mut self) -> PResult {
+        if self.eat('{') {
+            let e = self.expr()?;
+            self.expect('}')?;
+            Ok(e)
+        } else {
+            Err(self.err("'{' opening an argument of \\frac"))
+        }
+    }
+
+    /// `_lo^hi` (or `^hi_lo`) after a bracket or an evaluation bar, and the bracket built.
+    fn bracket_bounds(&mut self, body: Ast) -> PResult {
+        let (var, lo, hi) = if self.eat('_') {
+            let (var, lo) = self.lower_limit()?;
+            self.expect('^')?;
+            (var, lo, self.bound()?)
+        } else if self.eat('^') {
+            let hi = self.bound()?;
+            self.expect('_')?;
+            let (var, lo) = self.lower_limit()?;
+            (var, lo, hi)
+        } else {
+            return Err(self.err("'_' and the bounds of the evaluation"));
+        };
+        Ok(Ast::Bracket {
+            body: Box::new(body),
+            var,
+            lo: Box::new(lo),
+            hi: Box::new(hi),
+        })
+    }
+
+    /// A lower limit, possibly naming the variable: `{t=0}`, `{x = 1/2}`.
+    fn lower_limit(&mut self) -> Result<(Option<String>, Ast), ParseError> {
+        if *self.peek() == Tok::Sym('{')
+            && let Tok::Ident(v) = self.peek_at(1).clone()
+            && *self.peek_at(2) == Tok::Sym('=')
+        {
+            self.bump();
+            self.bump();
+            self.bump();
+            let lo = self.expr()?;
+            self.expect('}')?;
+            return Ok((Some(v), lo));
+        }
+        Ok((None, self.bound()?))
+    }
+
     fn primary_inner(&mut self) -> PResult {
         match self.peek().clone() {
             Tok::Num(v) => {
                 self.bump();
                 Ok(Ast::Num(v))
+            }
+            Tok::Frac => {
+                self.bump();
+                let a = self.group()?;
+                let b = self.group()?;
+                Ok(Ast::Div(Box::new(a), Box::new(b)))
             }
             Tok::Sym('(') => {
                 self.bump();
@@ -452,46 +492,57 @@ impl Parser {
                 self.expect(')')?;
                 Ok(e)
             }
+            Tok::Sym('{') => {
+                self.bump();
+                let e = self.expr()?;
+                self.expect('}')?;
+                Ok(e)
+            }
             Tok::Sym('√') => {
                 self.bump();
                 let arg = self.primary()?;
                 Ok(Ast::Call(Func::Sqrt, Box::new(arg)))
             }
+            Tok::Sym('⟦') => {
+                self.bump();
+                self.open_evals += 1;
+                let body = self.expr();
+                self.open_evals -= 1;
+                let body = body?;
+                self.expect('|')?;
+                self.bracket_bounds(body)
+            }
             Tok::Sym('[') => {
                 self.bump();
-                let body = self.expr()?;
+                let saved = self.open_evals;
+                self.open_evals = 0;
+                let body = self.expr();
+                self.open_evals = saved;
+                let body = body?;
                 self.expect(']')?;
-                self.expect('_')?;
-                let (var, lo) = if self.eat('{') {
-                    let var = match (
-                        self.peek().clone(),
-                        &self.toks.get(self.pos + 1).map(|t| t.0.clone()),
-                    ) {
-                        (Tok::Ident(v), Some(Tok::Sym('='))) => {
-                            self.bump();
-                            self.bump();
-                            Some(v)
-                        }
-                        _ => None,
-                    };
-                    let lo = self.expr()?;
-                    self.expect('}')?;
-                    (var, lo)
+                if matches!(self.peek(), Tok::Sym('_') | Tok::Sym('^')) {
+                    self.bracket_bounds(body)
                 } else {
-                    (None, self.bound()?)
-                };
-                self.expect('^')?;
-                let hi = self.bound()?;
-                Ok(Ast::Bracket {
-                    body: Box::new(body),
-                    var,
-                    lo: Box::new(lo),
-                    hi: Box::new(hi),
-                })
+                    // Square brackets as parentheses: 8π/(n+2) [1 − …].
+                    Ok(body)
+                }
             }
             Tok::Sym('∫') => {
                 self.bump();
                 self.integral_sub()
+            }
+            Tok::Sym('∬') => {
+                let col = self.col();
+                self.bump();
+                if self.eat('_') && matches!(self.peek(), Tok::Ident(s) if s == "Ω") {
+                    self.back();
+                    self.integral_sub()
+                } else {
+                    Err(ParseError {
+                        column: col,
+                        message: "\\iint is read over Ω only (\\iint_\\Omega f \\,d\\omega); write two \\int for other domains".into(),
+                    })
+                }
             }
             Tok::Ident(s) => {
                 let col = self.col();
@@ -524,45 +575,20 @@ impl Parser {
                             self.integral_sub()
                         }
                     }
-                    "cos" | "sin" | "sqrt" | "exp" | "ln" | "log" => {
-                        let f = match s.as_str() {
-                            "cos" => Func::Cos,
-                            "sin" => Func::Sin,
-                            "sqrt" => Func::Sqrt,
-                            "exp" => Func::Exp,
-                            _ => Func::Ln,
-                        };
-                        // cos^e x = (cos x)^e
-                        let power = if self.eat('^') {
-                            Some(self.unary_no_juxt()?)
-                        } else {
-                            None
-                        };
-                        let arg = if self.eat('(') {
-                            let e = self.expr()?;
-                            self.expect(')')?;
-                            e
-                        } else {
-                            match self.peek() {
-                                Tok::Ident(_) | Tok::Num(_) => self.primary_atom()?,
-                                _ => return Err(self.err(&format!("the argument of {}", f.name()))),
-                            }
-                        };
-                        let call = Ast::Call(f, Box::new(arg));
-                        Ok(match power {
-                            Some(e) => Ast::Pow(Box::new(call), Box::new(e)),
-                            None => call,
-                        })
-                    }
+                    "cos" | "sin" | "sqrt" | "exp" | "ln" | "log" => self.call(&s),
                     "inf" | "infinity" => Err(ParseError {
                         column: col,
                         message: INFINITE.into(),
                     }),
-                    _ if s
-                        .chars()
-                        .all(|c| c.is_alphabetic() || c == 'ₙ' || c.is_ascii_digit()) =>
-                    {
-                        if matches!(self.peek(), Tok::Sym('(')) && !is_known_var(&s) && s.len() > 1
+                    _ if is_differential(&s) => {
+                        self.back();
+                        Err(self.err("a value (a differential closes an integral)"))
+                    }
+                    _ => {
+                        if *self.peek() == Tok::Sym('(')
+                            && !self.claims.contains(&s)
+                            && s.chars().count() > 1
+                            && !s.contains('_')
                         {
                             return Err(ParseError {
                                 column: col,
@@ -571,64 +597,138 @@ impl Parser {
                                 ),
                             });
                         }
+                        // E(n) for a claim E: the claim itself.
+                        if self.claims.contains(&s)
+                            && *self.peek() == Tok::Sym('(')
+                            && matches!(self.peek_at(1), Tok::Ident(v) if v == "n")
+                            && *self.peek_at(2) == Tok::Sym(')')
+                        {
+                            self.bump();
+                            self.bump();
+                            self.bump();
+                        }
                         Ok(Ast::Var(s))
                     }
-                    _ => Err(ParseError {
-                        column: col,
-                        message: format!("unexpected '{s}'"),
-                    }),
                 }
             }
             _ => Err(self.err("a number, a name, '(' or an integral")),
         }
     }
 
-    /// After `∫` or `int`: `_lo^hi body dvar` or `_Ω body dω`.
-    fn integral_sub(&mut self) -> PResult {
-        self.expect('_')?;
-        if matches!(self.peek(), Tok::Ident(s) if s == "Ω") {
-            self.bump();
-            let body = self.expr()?;
-            match self.bump() {
-                Tok::Ident(d) if d == "dω" || d == "domega" => Ok(Ast::Hemisphere(Box::new(body))),
-                _ => {
-                    self.back();
-                    Err(self.err("'dω' closing the hemisphere integral"))
-                }
-            }
+    /// f, f^e, f² followed by its argument: `cos θ`, `cos(θ/2)`, `cos^n θ`, `sin²(2h)`,
+    /// `\cos 2\theta`, `\sqrt{2}`.
+    fn call(&mut self, s: &str) -> PResult {
+        let f = match s {
+            "cos" => Func::Cos,
+            "sin" => Func::Sin,
+            "sqrt" => Func::Sqrt,
+            "exp" => Func::Exp,
+            _ => Func::Ln,
+        };
+        // cos^e x = (cos x)^e
+        let power = if self.eat('^') {
+            Some(self.unary_no_juxt()?)
         } else {
+            None
+        };
+        let arg = if self.eat('(') {
+            let e = self.expr()?;
+            self.expect(')')?;
+            e
+        } else if self.eat('{') {
+            let e = self.expr()?;
+            self.expect('}')?;
+            e
+        } else if *self.peek() == Tok::Sym('[') && f != Func::Sqrt {
+            self.primary()?
+        } else {
+            match self.peek().clone() {
+                // cos 2h, \sin 2\theta: a number times a name.
+                Tok::Num(v) if matches!(self.peek_at(1), Tok::Ident(x) if !is_differential(x) && !FUNCTIONS.contains(&x.as_str())) =>
+                {
+                    self.bump();
+                    let x = self.primary_atom()?;
+                    Ast::Mul(Box::new(Ast::Num(v)), Box::new(x))
+                }
+                Tok::Ident(x) if FUNCTIONS.contains(&x.as_str()) => {
+                    // sin cos θ is sin(cos θ)
+                    self.bump();
+                    self.call(&x)?
+                }
+                Tok::Ident(x) if !is_differential(&x) => self.primary_atom()?,
+                Tok::Num(_) => self.primary_atom()?,
+                Tok::Frac | Tok::Sym('√') => self.primary()?,
+                _ => return Err(self.err(&format!("the argument of {}", f.name()))),
+            }
+        };
+        let call = Ast::Call(f, Box::new(arg));
+        Ok(match power {
+            Some(e) => Ast::Pow(Box::new(call), Box::new(e)),
+            None => call,
+        })
+    }
+
+    /// After `∫` or `int`: `_lo^hi body dvar` (bounds in either order), `_Ω body dω`, or the
+    /// differential first: `∫_0^1 dx x^n`.
+    fn integral_sub(&mut self) -> PResult {
+        let col = self.col();
+        let (lo, hi) = if self.eat('_') {
+            if matches!(self.peek(), Tok::Ident(s) if s == "Ω") {
+                self.bump();
+                let body = self.expr()?;
+                return match self.bump() {
+                    Tok::Ident(d) if d == "dω" || d == "dΩ" => {
+                        Ok(Ast::Hemisphere(Box::new(body)))
+                    }
+                    _ => {
+                        self.back();
+                        Err(self.err("'dω' closing the hemisphere integral"))
+                    }
+                };
+            }
             let lo = self.bound()?;
             self.expect('^')?;
+            (lo, self.bound()?)
+        } else if self.eat('^') {
             let hi = self.bound()?;
-            let body = self.expr()?;
-            match self.bump() {
-                Tok::Ident(d) if is_d_var(&d) => {
-                    let var = canonical_ident(&d[1..]);
-                    Ok(Ast::Int {
-                        body: Box::new(body),
-                        var,
-                        lo: Box::new(lo),
-                        hi: Box::new(hi),
-                    })
-                }
-                _ => {
-                    self.back();
-                    Err(self.err("the differential (dθ, dt, dφ) closing the integral"))
-                }
+            self.expect('_')?;
+            (self.bound()?, hi)
+        } else {
+            return Err(ParseError {
+                column: col,
+                message: "expected the bounds of the integral (∫_a^b); indefinite integrals are not checked".into(),
+            });
+        };
+        // The differential first: the integrand is the product after it.
+        if let Tok::Ident(d) = self.peek().clone()
+            && is_differential(&d)
+        {
+            self.bump();
+            let body = self.term()?;
+            return Ok(Ast::Int {
+                body: Box::new(body),
+                var: d[1..].to_string(),
+                lo: Box::new(lo),
+                hi: Box::new(hi),
+            });
+        }
+        let body = self.expr()?;
+        match self.bump() {
+            Tok::Ident(d) if is_differential(&d) => Ok(Ast::Int {
+                body: Box::new(body),
+                var: d[1..].to_string(),
+                lo: Box::new(lo),
+                hi: Box::new(hi),
+            }),
+            _ => {
+                self.back();
+                Err(self.err("the differential (dx, dθ, dt, …) closing the integral"))
             }
         }
     }
 }
 
-fn is_known_var(s: &str) -> bool {
-    matches!(s, "n" | "t" | "θ" | "φ" | "u")
-}
-
-fn is_d_var(s: &str) -> bool {
-    D_VARS.contains(&s) || matches!(s, "dtheta" | "dphi" | "domega")
-}
-
-/// Parses one expression (the whole text).
+/// Parses one expression (the whole text) in the plain `.deriv` syntax.
 ///
 /// # Errors
 /// [`ParseError`] with the column of the offending character and what was expected.
@@ -637,15 +737,35 @@ fn is_d_var(s: &str) -> bool {
 /// use brdfnorm::derivation::syntax::parse_expr;
 /// let e = parse_expr("2π ∫_0^{π/2} cos^n θ sin θ dθ").unwrap();
 /// assert_eq!(e.to_string(), "2*π*int(cos(θ)^n*sin(θ), θ, 0, π/2)");
+/// assert_eq!(parse_expr("sin²θ").unwrap(), parse_expr("(sin θ)^2").unwrap());
 /// assert_eq!(parse_expr("(n+2").unwrap_err().message, "expected ')', found the end of the line");
 /// ```
 pub fn parse_expr(src: &str) -> Result<Ast, ParseError> {
-    let toks = tokenize(src)?;
+    parse_expr_in(src, &Dialect::default())
+}
+
+/// Parses one expression in the given dialect (LaTeX math or plain text).
+///
+/// # Errors
+/// [`ParseError`] with the column of the offending character and what was expected.
+///
+/// ```
+/// use brdfnorm::derivation::syntax::{Dialect, parse_expr, parse_expr_in};
+/// let latex = Dialect { latex: true, ..Dialect::default() };
+/// let a = parse_expr_in(r"\int_0^{\pi/2} \cos^n\theta \sin\theta \, d\theta", &latex).unwrap();
+/// assert_eq!(a, parse_expr("∫_0^{π/2} cos^n θ sin θ dθ").unwrap());
+/// let b = parse_expr_in(r"\frac{2\pi}{n+1}", &latex).unwrap();
+/// assert_eq!(b, parse_expr("(2π)/(n+1)").unwrap());
+/// ```
+pub fn parse_expr_in(src: &str, dialect: &Dialect) -> Result<Ast, ParseError> {
+    let toks = tokenize(src, dialect.latex)?;
     let mut p = Parser {
         toks,
         pos: 0,
         depth: 0,
         advanced: false,
+        open_evals: 0,
+        claims: dialect.claims.clone(),
     };
     let e = p.expr()?;
     if *p.peek() != Tok::End {

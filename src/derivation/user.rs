@@ -1,18 +1,88 @@
-//! Checking a derivation someone wrote (`.deriv`): each line against the one before it, at the
-//! strongest strength available — symbolic and exact when both lines fall in the kernel's class,
-//! numeric (quadrature in the written variables) otherwise.
+//! Checking a derivation someone wrote: each line against the one before it, at the strongest
+//! strength available — symbolic and exact when both lines fall in the kernel's class, exact per
+//! integer n when fixing n brings them in, numeric (quadrature in the written variables, at sample
+//! points drawn afresh for each run) otherwise.
+//!
+//! A step is ✓ only when a check confirmed it. A point where a side overflows, is NaN, is not
+//! real, or sits on a pole is *not decided there*, never a refutation; a step that no check could
+//! decide is reported as such, with the reason, and fails the file. After a false step, later
+//! lines are compared with the last line that held, so one mistake is reported once.
 
-use std::collections::HashMap;
+use std::collections::{BTreeSet, HashMap};
 
+use rand::{Rng, SeedableRng};
 use rayon::prelude::*;
 use rug::{Float, Rational};
 use serde::Serialize;
 
 use super::Rule;
-use super::check::{CheckConfig, StepReport, Vals, Witness, compare, values};
-use super::file::{DerivFile, Domain};
-use super::lower::{Names, eval_numeric, lower};
+use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values};
+use super::file::{DerivFile, Domain, Line};
+use super::lower::{Names, check_limits, eval_numeric, lower};
 use super::syntax::Ast;
+
+/// How a file is checked.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Integer range of the exact check (clipped to each chain's domain).
+    pub range: (i64, i64),
+    /// Digits to which the numeric check compares.
+    pub digits: u64,
+    /// The seed of the numeric sample points (printed, so that a verdict can be reproduced).
+    pub seed: u64,
+    /// The weakest strength that counts as confirmed.
+    pub require: Strength,
+}
+
+impl Options {
+    /// Defaults with a fixed seed (deterministic: for documentation and tests).
+    pub fn new(range: (i64, i64), digits: u64) -> Self {
+        Options {
+            range,
+            digits,
+            seed: 0,
+            require: Strength::Numeric,
+        }
+    }
+}
+
+/// The verdict on one line, typed: the text, the JSON and the documentation render from it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "verdict", rename_all = "kebab-case")]
+pub enum Verdict {
+    /// A claim's first line: what the name stands for.
+    Definition,
+    /// The line equals the line it was compared with.
+    Holds {
+        /// The strongest check that confirmed it.
+        strength: Strength,
+        /// The line it was compared with (the line before, or the last line that held).
+        against: usize,
+        /// What the check established: `proved for all n > −1`, `agrees to 30 digits at 8 points`.
+        detail: String,
+    },
+    /// The line differs from the line it was compared with.
+    False {
+        /// The line it was compared with.
+        against: usize,
+        /// Where: an exponent with both sides' values.
+        witness: Option<Witness>,
+    },
+    /// No check could decide the step.
+    Undecided {
+        /// The line it was compared with.
+        against: usize,
+        /// Why not.
+        reason: String,
+    },
+}
+
+impl Verdict {
+    /// Whether the line holds (a definition holds trivially).
+    pub fn holds(&self) -> bool {
+        matches!(self, Verdict::Definition | Verdict::Holds { .. })
+    }
+}
 
 /// The verdict on one line.
 #[derive(Clone, Debug, Serialize)]
@@ -29,7 +99,9 @@ pub struct LineReport {
     pub in_class: bool,
     /// Why not, if not.
     pub out_of_class: Option<String>,
-    /// The verdict (rule `definition` for a claim's first line).
+    /// The verdict.
+    pub verdict: Verdict,
+    /// The details of the checks (rule `definition` for a claim's first line).
     pub report: StepReport,
 }
 
@@ -42,18 +114,72 @@ pub struct FileReport {
     pub lines: Vec<LineReport>,
     /// Whether every step holds.
     pub holds: bool,
-    /// Index into `lines` of the first false step.
+    /// Index into `lines` of the first step that does not hold (false or undecided).
     pub first_failure: Option<usize>,
-    /// The integer range of the exact check, after the domain.
+    /// The integer range of the exact check, after the first chain's domain.
     pub exact_range: (i64, i64),
+    /// The seed of the numeric sample points.
+    pub seed: u64,
+    /// Digits of the numeric check.
+    pub digits: u64,
+    /// The weakest strength accepted.
+    pub require: Strength,
+    /// Whether the document gave a domain (else n is real).
+    pub domain_given: bool,
 }
 
-/// The check configuration for a file's domain: the exact range clipped to it, the numeric points
-/// in it (integers for an integer domain).
-pub fn config_for(domain: &Domain, range: (i64, i64), digits: u64) -> CheckConfig {
+/// Sample points for the numeric check: 8 rationals with random large denominators, one in each
+/// of 8 intervals spread over the domain (so none is an integer or a half, and none is known in
+/// advance).
+pub fn sample_points(domain: &Domain, seed: u64) -> Vec<Rational> {
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+    let (base, spans): (Rational, Vec<(f64, f64)>) = match &domain.lower {
+        Some((l, _)) => (
+            l.clone(),
+            vec![
+                (0.0, 0.5),
+                (0.5, 1.5),
+                (1.5, 3.0),
+                (3.0, 6.0),
+                (6.0, 11.0),
+                (11.0, 20.0),
+                (20.0, 35.0),
+                (35.0, 60.0),
+            ],
+        ),
+        None => (
+            Rational::new(),
+            vec![
+                (-6.0, -2.0),
+                (-2.0, -1.0),
+                (-1.0, 0.0),
+                (0.0, 1.0),
+                (1.0, 3.0),
+                (3.0, 8.0),
+                (8.0, 20.0),
+                (20.0, 45.0),
+            ],
+        ),
+    };
+    let mut out = Vec::new();
+    for (a, b) in spans {
+        let den: i64 = rng.random_range(1009..9973);
+        let lo = (a * den as f64).ceil() as i64 + 1;
+        let hi = (b * den as f64).floor() as i64 - 1;
+        let num = rng.random_range(lo..=hi.max(lo));
+        let p = Rational::from((num, den)) + &base;
+        if domain.contains(&p) && *p.denom() != 1 {
+            out.push(p);
+        }
+    }
+    out
+}
+
+/// The check configuration for a chain's domain: the exact range clipped to it, the numeric
+/// points in it (none for an integer domain: there the integers are the points).
+pub fn config_for(domain: &Domain, range: (i64, i64), digits: u64, seed: u64) -> CheckConfig {
     let mut lo = range.0;
     if let Some((l, _)) = &domain.lower {
-        // The first integer in the domain (the bound is at most a few digits, from the header).
         let mut start = l
             .clone()
             .floor()
@@ -66,40 +192,75 @@ pub fn config_for(domain: &Domain, range: (i64, i64), digits: u64) -> CheckConfi
         }
         lo = lo.max(start);
     }
-    let base = CheckConfig::default();
-    let points: Vec<Rational> = if domain.integer {
-        [1i64, 5, 12]
-            .into_iter()
-            .map(Rational::from)
-            .filter(|p| domain.contains(p))
-            .collect()
-    } else {
-        base.points
-            .into_iter()
-            .filter(|p| domain.contains(p))
-            .collect()
-    };
     CheckConfig {
         exact: (lo, range.1),
-        points,
+        points: if domain.integer {
+            Vec::new()
+        } else {
+            sample_points(domain, seed)
+        },
         digits,
     }
 }
 
-/// Checks every line of a parsed file.
+/// Checks every line of a parsed file with a fixed seed (see [`check_file_with`]).
 pub fn check_file(path: &str, f: &DerivFile, range: (i64, i64), digits: u64) -> FileReport {
-    let cfg = config_for(&f.domain, range, digits);
-    let prec = cfg.precision();
+    check_file_with(path, f, &Options::new(range, digits))
+}
+
+struct Flat<'a> {
+    claim: &'a str,
+    line: &'a Line,
+    /// Index of the line it is compared with (None: a definition).
+    prev: Option<usize>,
+    cfg: usize,
+}
+
+/// Checks every line of a parsed file.
+pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
+    // One configuration per distinct domain.
+    let mut domains: Vec<Domain> = Vec::new();
+    let mut cfgs: Vec<CheckConfig> = Vec::new();
+    let mut flat: Vec<Flat> = Vec::new();
+    let mut last_of: HashMap<&str, usize> = HashMap::new();
+    for c in &f.claims {
+        let k = match domains.iter().position(|d| *d == c.domain) {
+            Some(k) => k,
+            None => {
+                domains.push(c.domain.clone());
+                cfgs.push(config_for(&c.domain, opt.range, opt.digits, opt.seed));
+                domains.len() - 1
+            }
+        };
+        for (i, l) in c.lines.iter().enumerate() {
+            let prev = if i > 0 {
+                Some(flat.len() - 1)
+            } else if c.continues {
+                last_of.get(c.name.as_str()).copied()
+            } else {
+                None
+            };
+            flat.push(Flat {
+                claim: &c.name,
+                line: l,
+                prev,
+                cfg: k,
+            });
+        }
+        last_of.insert(&c.name, flat.len() - 1);
+    }
+    let prec = cfgs.first().map_or(200, CheckConfig::precision);
+    // Names: each claim's first expression, lowered where it fits the class.
     let defs: HashMap<String, Ast> = f
         .claims
         .iter()
+        .filter(|c| !c.continues)
         .map(|c| (c.name.clone(), c.lines[0].ast.clone()))
         .collect();
-    // Lower the definitions, resolving names that refer to other claims.
     let mut names = Names::new();
     loop {
         let before = names.len();
-        for c in &f.claims {
+        for c in f.claims.iter().filter(|c| !c.continues) {
             if names.contains_key(&c.name) {
                 continue;
             }
@@ -111,73 +272,244 @@ pub fn check_file(path: &str, f: &DerivFile, range: (i64, i64), digits: u64) -> 
             break;
         }
     }
-    let flat: Vec<(&str, &super::file::Line, bool)> = f
-        .claims
-        .iter()
-        .flat_map(|c| {
-            c.lines
-                .iter()
-                .enumerate()
-                .map(move |(i, l)| (c.name.as_str(), l, i == 0))
-        })
-        .collect();
+    let limits: Vec<Result<(), String>> = flat.iter().map(|x| check_limits(&x.line.ast)).collect();
     let lowered: Vec<Result<crate::symbolic::Expr, String>> = flat
         .iter()
-        .map(|(_, l, _)| lower(&l.ast, &names).map_err(|e| e.0))
+        .zip(&limits)
+        .map(|(x, lim)| match lim {
+            Ok(()) => lower(&x.line.ast, &names).map_err(|e| e.0),
+            Err(m) => Err(m.clone()),
+        })
         .collect();
     let vals: Vec<Option<Vals>> = lowered
         .par_iter()
-        .map(|e| e.as_ref().ok().map(|e| values(e, &cfg, prec)))
+        .zip(&flat)
+        .map(|(e, x)| e.as_ref().ok().map(|e| values(e, &cfgs[x.cfg], prec)))
         .collect();
-    let mut lines = Vec::new();
-    for (k, (claim, l, first)) in flat.iter().enumerate() {
+    let mut lines: Vec<LineReport> = Vec::with_capacity(flat.len());
+    // The last line of each chain position that held: the anchor after a false step.
+    let mut anchor_of: Vec<usize> = Vec::with_capacity(flat.len());
+    for (k, x) in flat.iter().enumerate() {
+        let first = x.prev.is_none();
         let mut rep = StepReport::blank(
             k + 1,
-            claim,
-            l.text.clone(),
-            if *first {
+            x.claim,
+            x.line.text.clone(),
+            if first {
                 Rule::Definition
             } else {
                 Rule::Simplify
             },
             "",
         );
-        if !first {
-            match (&vals[k - 1], &vals[k]) {
-                (Some(a), Some(b)) => compare(&mut rep, a, b, &cfg),
-                _ => numeric_only(
+        let verdict = match x.prev {
+            None => {
+                anchor_of.push(k);
+                Verdict::Definition
+            }
+            Some(p) => {
+                // Compare with the line before if it held, else with the last line that did.
+                let against = if lines[p].verdict.holds() {
+                    p
+                } else {
+                    anchor_of[p]
+                };
+                let v = step(
                     &mut rep,
-                    &flat[k - 1].1.ast,
-                    &l.ast,
-                    &cfg,
+                    &flat,
+                    against,
+                    k,
+                    &limits,
+                    &vals,
+                    &cfgs[x.cfg],
+                    &domains[x.cfg],
                     prec,
                     &defs,
-                    &f.domain,
-                ),
+                    opt,
+                );
+                anchor_of.push(if v.holds() { k } else { anchor_of[p] });
+                v
             }
-        }
+        };
+        rep.holds = verdict.holds();
         lines.push(LineReport {
-            line: l.line,
-            column: l.column,
-            claim: claim.to_string(),
-            text: l.text.clone(),
+            line: x.line.line,
+            column: x.line.column,
+            claim: x.claim.to_string(),
+            text: x.line.text.clone(),
             in_class: lowered[k].is_ok(),
             out_of_class: lowered[k].as_ref().err().cloned(),
+            verdict,
             report: rep,
         });
     }
-    let first_failure = lines.iter().position(|l| !l.report.holds);
+    let first_failure = lines.iter().position(|l| !l.verdict.holds());
     FileReport {
         path: path.to_string(),
         holds: first_failure.is_none(),
         first_failure,
         lines,
-        exact_range: cfg.exact,
+        exact_range: cfgs.first().map_or(opt.range, |c| c.exact),
+        seed: opt.seed,
+        digits: opt.digits,
+        require: opt.require,
+        domain_given: f.domain_given,
     }
 }
 
-/// The numeric check for lines outside the class: both sides by direct evaluation at the domain's
-/// sample points, compared to D digits.
+/// The verdict on line `k` compared with line `a`.
+#[allow(clippy::too_many_arguments)]
+fn step(
+    rep: &mut StepReport,
+    flat: &[Flat],
+    a: usize,
+    k: usize,
+    limits: &[Result<(), String>],
+    vals: &[Option<Vals>],
+    cfg: &CheckConfig,
+    domain: &Domain,
+    prec: u32,
+    defs: &HashMap<String, Ast>,
+    opt: &Options,
+) -> Verdict {
+    let against = flat[a].line.line;
+    for lim in [&limits[a], &limits[k]] {
+        if let Err(m) = lim {
+            return Verdict::Undecided {
+                against,
+                reason: format!("beyond the checker's limits: {m}"),
+            };
+        }
+    }
+    if flat[a].line.ast == flat[k].line.ast {
+        rep.symbolic = "identical expressions".into();
+        rep.settle(true, true);
+        return Verdict::Holds {
+            strength: Strength::Symbolic,
+            against,
+            detail: "identical to the line it is compared with".into(),
+        };
+    }
+    match (&vals[a], &vals[k]) {
+        (Some(x), Some(y)) => compare(rep, x, y, cfg),
+        _ => numeric_only(
+            rep,
+            &flat[a].line.ast,
+            &flat[k].line.ast,
+            cfg,
+            prec,
+            defs,
+            domain,
+        ),
+    }
+    // Under an integer domain only the integers count: a symbolic difference between the real
+    // functions refutes nothing that the exact check does not.
+    if domain.integer && rep.symbolic == "refuted" && rep.witness.is_none() {
+        rep.symbolic = "differs as a function of real n; equal at every integer checked".into();
+        rep.settle(true, false);
+    }
+    if !rep.holds {
+        return Verdict::False {
+            against,
+            witness: rep.witness.clone(),
+        };
+    }
+    let detail = match rep.strength {
+        Strength::Symbolic => rep.verdict(),
+        Strength::Exact => format!(
+            "exact at {} integers n in {}..={}",
+            rep.exact_checked, cfg.exact.0, cfg.exact.1
+        ),
+        Strength::Numeric => format!(
+            "agrees to {} digits at {} points",
+            cfg.digits, rep.numeric_checked
+        ),
+        Strength::Unchecked => {
+            return Verdict::Undecided {
+                against,
+                reason: format!("no check could decide it: {}", rep.symbolic),
+            };
+        }
+    };
+    if rep.strength < opt.require {
+        return Verdict::Undecided {
+            against,
+            reason: format!(
+                "confirmed only at strength {} ({detail}); --require {} asks for more",
+                strength_name(rep.strength),
+                strength_name(opt.require)
+            ),
+        };
+    }
+    Verdict::Holds {
+        strength: rep.strength,
+        against,
+        detail,
+    }
+}
+
+/// The name of a strength as `--require` spells it.
+pub fn strength_name(s: Strength) -> &'static str {
+    match s {
+        Strength::Symbolic => "symbolic",
+        Strength::Exact => "exact",
+        Strength::Numeric => "numeric",
+        Strength::Unchecked => "unchecked",
+    }
+}
+
+/// The free names of a line other than n and the claims: the variables of an identity such as
+/// 2cos²h − 1 = cos 2h, sampled like n.
+fn free_names(a: &Ast, defs: &HashMap<String, Ast>, out: &mut BTreeSet<String>) {
+    let mut stack: Vec<(&Ast, Vec<String>)> = vec![(a, Vec::new())];
+    while let Some((x, bound)) = stack.pop() {
+        match x {
+            Ast::Var(s) => {
+                if s != "n" && !defs.contains_key(s) && !bound.contains(s) {
+                    out.insert(s.clone());
+                }
+            }
+            Ast::Num(_) | Ast::Pi => {}
+            Ast::Neg(y) | Ast::Call(_, y) => stack.push((y, bound)),
+            Ast::Hemisphere(y) => {
+                let mut b = bound.clone();
+                b.push("θ".into());
+                b.push("φ".into());
+                stack.push((y, b));
+            }
+            Ast::Add(y, z) | Ast::Sub(y, z) | Ast::Mul(y, z) | Ast::Div(y, z) | Ast::Pow(y, z) => {
+                stack.push((y, bound.clone()));
+                stack.push((z, bound));
+            }
+            Ast::Int { body, var, lo, hi } => {
+                stack.push((lo, bound.clone()));
+                stack.push((hi, bound.clone()));
+                let mut b = bound;
+                b.push(var.clone());
+                stack.push((body, b));
+            }
+            Ast::Bracket { body, var, lo, hi } => {
+                stack.push((lo, bound.clone()));
+                stack.push((hi, bound.clone()));
+                let mut b = bound;
+                // An inferred bracket variable: the body's single free name is bound.
+                match var {
+                    Some(v) => b.push(v.clone()),
+                    None => {
+                        let mut inner = BTreeSet::new();
+                        free_names(body, defs, &mut inner);
+                        b.extend(inner);
+                    }
+                }
+                stack.push((body, b));
+            }
+        }
+    }
+}
+
+/// The numeric check for lines outside the class: both sides by direct evaluation at the sample
+/// points (every integer of the range for an integer domain), compared to D digits; and exactly
+/// at each integer n where fixing n brings both lines into the class.
 fn numeric_only(
     rep: &mut StepReport,
     a: &Ast,
@@ -188,63 +520,95 @@ fn numeric_only(
     domain: &Domain,
 ) {
     rep.symbolic = "not decided (outside the symbolic class)".into();
-    type Sides = (Rational, Result<Float, String>, Result<Float, String>);
-    let results: Vec<Sides> = cfg
-        .points
-        .par_iter()
-        .filter(|p| domain.contains(p))
-        .map(|p| {
-            (
-                p.clone(),
-                eval_numeric(a, p, prec, defs),
-                eval_numeric(b, p, prec, defs),
-            )
-        })
-        .collect();
-    let mut failed = false;
-    for (p, x, y) in results {
-        match (x, y) {
-            (Ok(x), Ok(y)) => failed |= !rep.numeric_agree(&p, &x, &y, cfg.digits),
-            (Err(e), _) | (_, Err(e)) => {
-                if rep.symbolic.starts_with("not decided") {
-                    rep.symbolic =
-                        format!("not decided (outside the symbolic class); numeric: {e}");
-                }
-            }
-        }
-    }
     // Exact at each integer n: with n fixed, exponents such as n² become constants and the line
     // may fall in the class after all.
-    let mut exact_failed = false;
-    if rep.witness.is_none() {
-        let (lo, hi) = cfg.exact;
-        for n in lo..=hi {
-            if !domain.contains(&Rational::from(n)) {
-                continue;
-            }
-            let (Ok(x), Ok(y)) = (lower_at(a, n, defs), lower_at(b, n, defs)) else {
-                continue;
-            };
-            if let (Ok(x), Ok(y)) = (x.eval_exact(n), y.eval_exact(n)) {
-                rep.exact_checked += 1;
-                if x != y {
-                    exact_failed = true;
-                    rep.witness = Some(Witness {
-                        n: n.to_string(),
-                        lhs: x.to_string(),
-                        rhs: y.to_string(),
-                    });
-                    break;
-                }
+    let mut exact_ns = BTreeSet::new();
+    let (lo, hi) = cfg.exact;
+    let mut order: Vec<i64> = (lo..=hi)
+        .filter(|n| domain.contains(&Rational::from(*n)))
+        .collect();
+    order.sort_by_key(|n| (n.unsigned_abs(), *n < 0));
+    for &n in &order {
+        let (Ok(x), Ok(y)) = (lower_at(a, n, defs), lower_at(b, n, defs)) else {
+            continue;
+        };
+        if let (Ok(x), Ok(y)) = (x.eval_exact(n), y.eval_exact(n)) {
+            rep.exact_checked += 1;
+            exact_ns.insert(n);
+            if x != y {
+                rep.witness = Some(Witness {
+                    n: n.to_string(),
+                    lhs: x.to_string(),
+                    rhs: y.to_string(),
+                });
+                break;
             }
         }
     }
-    let failed = failed || exact_failed;
-    rep.settle(!failed, false);
-    if rep.exact_checked == 0 && rep.numeric_checked == 0 && !failed {
-        rep.holds = false;
-        rep.symbolic = format!("{}; no check could be made", rep.symbolic);
+    // Numeric at the points the exact check did not settle.
+    let points: Vec<Rational> = if domain.integer {
+        order
+            .iter()
+            .filter(|n| !exact_ns.contains(n))
+            .map(|n| Rational::from(*n))
+            .collect()
+    } else {
+        cfg.points.clone()
+    };
+    let mut free = BTreeSet::new();
+    free_names(a, defs, &mut free);
+    free_names(b, defs, &mut free);
+    let free: Vec<String> = free.into_iter().collect();
+    type Sides = (
+        Rational,
+        Vec<Float>,
+        Result<Float, String>,
+        Result<Float, String>,
+    );
+    let results: Vec<Sides> = if rep.witness.is_some() {
+        Vec::new()
+    } else {
+        points
+            .par_iter()
+            .enumerate()
+            .map(|(i, p)| {
+                // Free variables at generic points in (0, 1.3): inside every lobe's range of angles.
+                let vars: Vec<Float> = (0..free.len())
+                    .map(|j| {
+                        let q = Rational::from((1 + 7 * (i as i64 + 1) + 13 * j as i64, 97))
+                            + Rational::from((j as i64, 7));
+                        Float::with_val(prec, q)
+                    })
+                    .collect();
+                let env: Vec<(String, Float)> = free.iter().cloned().zip(vars.clone()).collect();
+                (
+                    p.clone(),
+                    vars,
+                    eval_numeric(a, p, prec, defs, &env),
+                    eval_numeric(b, p, prec, defs, &env),
+                )
+            })
+            .collect()
+    };
+    let mut failed = rep.witness.is_some();
+    let mut undecided: Option<String> = None;
+    for (p, _, x, y) in results {
+        match (x, y) {
+            (Ok(x), Ok(y)) if x.is_finite() && y.is_finite() => {
+                failed |= !rep.numeric_agree(&p, &x, &y, cfg.digits);
+            }
+            (Ok(_), Ok(_)) => {
+                undecided.get_or_insert_with(|| format!("at n = {p} a side is not finite"));
+            }
+            (Err(e), _) | (_, Err(e)) => {
+                undecided.get_or_insert_with(|| format!("at n = {p}: {e}"));
+            }
+        }
     }
+    if let Some(u) = &undecided {
+        rep.symbolic = format!("not decided (outside the symbolic class); numeric: {u}");
+    }
+    rep.settle(!failed, false);
 }
 
 /// The expression with n replaced by the integer `n`, lowered into the class (claims likewise).

@@ -261,32 +261,30 @@ pub(crate) fn latex_text(t: &str) -> String {
     }
     out
 }
-
-/// `check` as text: a line per step with its verdict, then compiler-style diagnostics for the false
-/// steps (the first is the error; later ones are compared against a false line).
+/// The checker's report on one file: each line with its verdict, then each failure like a
+/// compiler error (position, the source line, a caret, the witness or the reason), then a summary
+/// with the seed that reproduces the numeric points.
 pub fn check_text(r: &crate::derivation::user::FileReport, sources: &str) -> String {
+    use crate::derivation::user::Verdict;
     let mut s = String::new();
     let src_lines: Vec<&str> = sources.lines().collect();
-    let held = r
+    let steps = r
         .lines
         .iter()
-        .filter(|l| l.report.number > 0 && l.report.rule != crate::derivation::Rule::Definition)
+        .filter(|l| l.verdict != Verdict::Definition)
         .count();
     for l in &r.lines {
-        let first = l.report.rule == crate::derivation::Rule::Definition;
+        let first = l.verdict == Verdict::Definition;
         let lhs = if first {
             format!("{} =", l.claim)
         } else {
             "  =".into()
         };
-        let verdict = if first {
-            "definition".to_string()
-        } else if l.report.holds {
-            format!("✓ {}", strength_phrase(&l.report))
-        } else if l.report.witness.is_some() {
-            "✗ FALSE".to_string()
-        } else {
-            "✗ could not be checked".to_string()
+        let verdict = match &l.verdict {
+            Verdict::Definition => "definition".to_string(),
+            Verdict::Holds { detail, .. } => format!("✓ {detail}"),
+            Verdict::False { .. } => "✗ FALSE".to_string(),
+            Verdict::Undecided { .. } => "? not decided".to_string(),
         };
         let text: String = l.text.chars().take(70).collect();
         let _ = writeln!(
@@ -295,57 +293,76 @@ pub fn check_text(r: &crate::derivation::user::FileReport, sources: &str) -> Str
             l.line, l.column
         );
     }
-    let failures: Vec<&crate::derivation::user::LineReport> =
-        r.lines.iter().filter(|l| !l.report.holds).collect();
-    for (i, l) in failures.iter().enumerate() {
-        let kind = if i == 0 { "error" } else { "note" };
-        let what = match (i, l.report.witness.is_some()) {
-            (_, false) => "this step could not be checked",
-            (0, true) => "this step does not hold",
-            (_, true) => "this step differs from the false step before it",
+    let mut failures = 0;
+    let mut prev_line: Option<usize> = None;
+    for (i, l) in r.lines.iter().enumerate() {
+        let before = prev_line;
+        prev_line = Some(l.line);
+        let (kind, what, note) = match &l.verdict {
+            Verdict::False { against, witness } => {
+                failures += 1;
+                let what = if Some(*against) == before || failures == 1 {
+                    "this step does not hold".to_string()
+                } else {
+                    format!(
+                        "this step does not hold against line {against}, the last line that held"
+                    )
+                };
+                let note = match witness {
+                    Some(w) => format!(
+                        "at n = {}: line {against} is {}, this line is {}",
+                        w.n, w.lhs, w.rhs
+                    ),
+                    None => "the two sides differ as functions of n".into(),
+                };
+                (if failures == 1 { "error" } else { "note" }, what, note)
+            }
+            Verdict::Undecided { reason, .. } => {
+                failures += 1;
+                (
+                    if failures == 1 { "error" } else { "note" },
+                    "this step could not be decided".to_string(),
+                    reason.clone(),
+                )
+            }
+            Verdict::Holds { against, .. } if i > 0 && Some(*against) != before => {
+                let _ = writeln!(
+                    s,
+                    "{}:{}:{}: note: holds again against line {against}, the last line that held",
+                    r.path, l.line, l.column
+                );
+                continue;
+            }
+            _ => continue,
         };
         let _ = writeln!(s, "{}:{}:{}: {kind}: {what}", r.path, l.line, l.column);
-        let src = src_lines.get(l.line - 1).copied().unwrap_or("");
+        let src = src_lines.get(l.line.wrapping_sub(1)).copied().unwrap_or("");
         let width = l.line.to_string().len();
         let _ = writeln!(s, "{:width$} |", "");
         let _ = writeln!(s, "{} | {}", l.line, src);
-        let carets = "^".repeat(l.text.chars().count().max(1));
-        let _ = writeln!(s, "{:width$} | {}{carets}", "", " ".repeat(l.column - 1));
-        match &l.report.witness {
-            Some(w) => {
-                let _ = writeln!(
-                    s,
-                    "{:width$} = at n = {}: the line before is {}, this line is {}",
-                    "", w.n, w.lhs, w.rhs
-                );
-            }
-            None => {
-                let _ = writeln!(s, "{:width$} = {}", "", l.report.symbolic);
-            }
-        }
+        let carets = "^".repeat(l.text.chars().count().clamp(1, 200));
+        let _ = writeln!(
+            s,
+            "{:width$} | {}{carets}",
+            "",
+            " ".repeat(l.column.saturating_sub(1))
+        );
+        let _ = writeln!(s, "{:width$} = {note}", "");
     }
-    let total = held;
+    let numeric_used = r.lines.iter().any(|l| l.report.numeric_checked > 0);
+    let seed = if numeric_used {
+        format!(" (numeric points from --seed {})", r.seed)
+    } else {
+        String::new()
+    };
     if r.holds {
-        let _ = writeln!(s, "{}: all {total} steps hold", r.path);
+        let _ = writeln!(s, "{}: all {steps} steps hold{seed}", r.path);
     } else {
         let _ = writeln!(
             s,
-            "{}: {} of {total} steps do not hold",
-            r.path,
-            failures.len()
+            "{}: {failures} of {steps} steps do not hold{seed}",
+            r.path
         );
     }
     s
-}
-
-fn strength_phrase(st: &StepReport) -> String {
-    match st.strength {
-        Strength::Symbolic => st.verdict(),
-        Strength::Exact => format!("exact for {} integers n", st.exact_checked),
-        Strength::Numeric => format!(
-            "numeric at {} n (outside the symbolic class)",
-            st.numeric_checked
-        ),
-        Strength::Unchecked => "unchecked".into(),
-    }
 }

@@ -214,6 +214,15 @@ impl Closed {
             .collect()
     }
 
+    /// Whether every power of 2 in this constant is in Q(√2) at integer n (2^(n/4) at n = 1 is
+    /// not), so that [`Closed::eval_exact`] applies.
+    pub fn in_qsqrt2_at(&self, n: i64) -> bool {
+        let nq = Rational::from(n);
+        self.terms
+            .keys()
+            .all(|b| Rational::from(b.two().eval(&nq) * 2u32).denom() == &1u32)
+    }
+
     /// The exact value at integer n, by π power: Σ over π^p of an element of Q(√2).
     ///
     /// # Errors

@@ -13,6 +13,7 @@ use rug::{Float, Rational};
 use super::affine::Affine;
 use super::constant::{Canon, Closed};
 use super::side::Sides;
+use super::substitution::{At, Evaluated, PowerPart, Reduced, Surd, form_at, power_integral};
 use super::term::{Atom, Bound, Integrand, OutOfClass, Var};
 use crate::exact::{HalfPoly, Point, QSqrt2, WithLn2};
 use crate::numeric::quadrature::tanh_sinh;
@@ -54,6 +55,10 @@ pub enum Expr {
     },
     /// A named value (e.g. Iₙ): shown by name, evaluated as the inner expression.
     Named(String, Box<Expr>),
+    /// ∫ in any variable, reduced by substitution to power integrals ([`super::substitution`]).
+    Reduced(Box<Reduced>),
+    /// \[F\]_a^b in any variable.
+    Evaluated(Box<Evaluated>),
 }
 
 /// Why an exact or numeric evaluation does not apply at this n.
@@ -93,6 +98,11 @@ impl ExactVal {
         }
     }
     fn from_closed(c: &Closed, n: i64) -> Result<Self, NotApplicable> {
+        if !c.in_qsqrt2_at(n) {
+            return Err(NotApplicable::Outside(format!(
+                "at n = {n} a power of 2 in {c} is not in Q(√2)"
+            )));
+        }
         let m = c
             .eval_exact(n)
             .map_err(|_| NotApplicable::DivisionByZero(n.to_string()))?;
@@ -260,6 +270,16 @@ impl Expr {
             }
             Expr::Bracket { f, lo, hi } => Canon::closed(f.at(*hi, sides)?.sub(&f.at(*lo, sides)?)),
             Expr::Named(_, e) => e.eval_symbolic(sides)?,
+            Expr::Reduced(r) => {
+                let mut acc = Closed::zero();
+                for p in &r.parts {
+                    acc = acc.add(&power_integral(p, sides)?);
+                }
+                Canon::closed(acc)
+            }
+            Expr::Evaluated(b) => {
+                Canon::closed(form_at(&b.form, &b.hi, sides)?.sub(&form_at(&b.form, &b.lo, sides)?))
+            }
         };
         for p in canon.poles() {
             sides.exclude(p);
@@ -319,6 +339,19 @@ impl Expr {
                 at(*hi)?.add(&at(*lo)?.neg())
             }
             Expr::Named(_, e) => e.eval_exact(n)?,
+            Expr::Reduced(r) => r.parts.iter().try_fold(ExactVal::default(), |acc, p| {
+                Ok::<_, NotApplicable>(acc.add(&power_part_exact(p, n)?))
+            })?,
+            Expr::Evaluated(b) => {
+                let mut sides = Sides::new();
+                let c = form_at(&b.form, &b.hi, &mut sides)
+                    .and_then(|h| Ok(h.sub(&form_at(&b.form, &b.lo, &mut sides)?)))
+                    .map_err(|e| NotApplicable::Outside(e.0))?;
+                if !sides.admits(&Rational::from(n)) {
+                    return Err(NotApplicable::Diverges(n.to_string()));
+                }
+                ExactVal::from_closed(&c, n)?
+            }
         })
     }
 
@@ -372,6 +405,11 @@ impl Expr {
                 at(*hi) - at(*lo)
             }
             Expr::Named(_, e) => e.eval_numeric(n, prec)?,
+            Expr::Reduced(r) => reduced_numeric(r, n, prec)?,
+            Expr::Evaluated(b) => {
+                let at = |p: &At| form_float_at(&b.form, p, n, prec);
+                at(&b.hi)? - at(&b.lo)?
+            }
         })
     }
 
@@ -797,6 +835,21 @@ impl fmt::Display for Expr {
             Expr::Hemisphere(g) => write!(f, "∫_Ω {g} dω"),
             Expr::Bracket { f: g, lo, hi } => write!(f, "[{g}]_{}^{}", lo.text(), bound_sup(*hi)),
             Expr::Named(name, _) => f.write_str(name),
+            Expr::Reduced(r) => write!(
+                f,
+                "∫_({})^({}) {} d{}",
+                r.lo,
+                r.hi,
+                form_text(&r.form, &r.var),
+                r.var
+            ),
+            Expr::Evaluated(b) => write!(
+                f,
+                "[{}]_({})^({})",
+                form_text(&b.form, &b.var),
+                point_text(&b.lo),
+                point_text(&b.hi)
+            ),
         }
     }
 }
@@ -870,4 +923,201 @@ pub fn to_latex(text: &str) -> String {
 
 fn char_offset(chars: &[char], i: usize) -> usize {
     chars[..i].iter().map(|c| c.len_utf8()).sum()
+}
+
+fn point_text(p: &At) -> String {
+    match p {
+        At::Angle(r) => format!("{r}π"),
+        At::Plain(z) => z.to_string(),
+    }
+}
+
+fn form_text(f: &super::substitution::Form, var: &str) -> String {
+    use super::substitution::Base;
+    let mut parts = Vec::new();
+    for (p, c) in f.terms() {
+        let mut s = format!("({c})");
+        for (b, e) in p {
+            let base = match b {
+                Base::Lin(a, bb) => format!("({a} + {bb}·{var})"),
+                Base::Cos(a, bb, k) => format!("({a} + {bb}·cos({k}·{var}))"),
+                Base::Sin(a, bb, k) => format!("({a} + {bb}·sin({k}·{var}))"),
+            };
+            s.push_str(&format!("·{base}^({e})"));
+        }
+        parts.push(s);
+    }
+    if parts.is_empty() {
+        "0".into()
+    } else {
+        parts.join(" + ")
+    }
+}
+
+/// c(n)·∫_{z₀}^{z₁} z^s dz exactly at integer n: the power rule, or ln(z₁/z₀) where s = −1.
+fn power_part_exact(p: &PowerPart, n: i64) -> Result<ExactVal, NotApplicable> {
+    let coef = ExactVal::from_closed(&p.coef, n)?;
+    let t = p.s.eval(&Rational::from(n)) + 1u32;
+    let outside = |what: String| NotApplicable::Outside(what);
+    let value = if t.is_zero() {
+        if p.z0.is_zero() || p.z1.is_zero() {
+            return Err(NotApplicable::Diverges(n.to_string()));
+        }
+        let ratio =
+            p.z1.checked_div(&p.z0)
+                .map_err(|_| NotApplicable::Diverges(n.to_string()))?;
+        let half_log2 = surd_half_log2(&ratio)
+            .ok_or_else(|| outside(format!("ln({ratio}) is not a multiple of ln 2")))?;
+        WithLn2::new(
+            QSqrt2::zero(),
+            QSqrt2::rational(Rational::from((half_log2, 2))),
+        )
+    } else {
+        let at = |z: &Surd| -> Result<QSqrt2<Rational>, NotApplicable> {
+            if z.is_zero() {
+                return if t.cmp0().is_gt() {
+                    Ok(QSqrt2::zero())
+                } else {
+                    Err(NotApplicable::Diverges(n.to_string()))
+                };
+            }
+            surd_rational_pow(z, &t).ok_or_else(|| outside(format!("({z})^({t}) is not in Q(√2)")))
+        };
+        let diff = at(&p.z1)?.sub(&at(&p.z0)?);
+        WithLn2::algebraic(diff.scale(&Rational::from(t.recip_ref())))
+    };
+    Ok(coef.mul(&ExactVal::from_parts(0, &value)))
+}
+
+/// 2·log₂ z when z is ±… no: when z > 0 is 2^(k/2), k.
+fn surd_half_log2(z: &Surd) -> Option<i64> {
+    let pow2 = |v: &Rational| -> Option<i64> {
+        if v.cmp0().is_le() {
+            return None;
+        }
+        let (num, den) = (v.numer(), v.denom());
+        let one_bit = |x: &rug::Integer| x.count_ones() == Some(1);
+        if one_bit(num) && one_bit(den) {
+            Some(num.significant_bits() as i64 - den.significant_bits() as i64)
+        } else {
+            None
+        }
+    };
+    if z.b().is_zero() {
+        pow2(z.a()).map(|k| 2 * k)
+    } else if z.a().is_zero() {
+        pow2(z.b()).map(|k| 2 * k + 1)
+    } else {
+        None
+    }
+}
+
+/// z^t in Q(√2) for rational t, when it is there: integer t, or z a power of √2 with 2·t·log₂z
+/// an integer.
+fn surd_rational_pow(z: &Surd, t: &Rational) -> Option<QSqrt2<Rational>> {
+    if *t.denom() == 1 {
+        return z.powi(t.numer().to_i64()?).ok();
+    }
+    let k = surd_half_log2(z)?; // z = 2^(k/2)
+    let e = Rational::from(t * k); // 2^(e/2)
+    (*e.denom() == 1)
+        .then(|| QSqrt2::pow2_half(e.numer().to_i64().unwrap_or(i64::MAX)))
+        .filter(|_| e.numer().to_i64().is_some())
+}
+
+/// The integrand of a reduced integral at a real point, directly from its bases.
+fn form_float(f: &super::substitution::Form, x: &Float, n: &Rational, prec: u32) -> Float {
+    use super::substitution::Base;
+    let mut acc = Float::with_val(prec, 0);
+    for (p, c) in f.terms() {
+        let Some(mut v) = c.eval_float(n, prec) else {
+            return Float::with_val(prec, f64::NAN);
+        };
+        for (b, e) in p {
+            let base = match b {
+                Base::Lin(a, bb) => Float::with_val(prec, x * bb) + a,
+                Base::Cos(a, bb, k) => {
+                    Float::with_val(prec, Float::with_val(prec, x * k).cos()) * bb + a
+                }
+                Base::Sin(a, bb, k) => {
+                    Float::with_val(prec, Float::with_val(prec, x * k).sin()) * bb + a
+                }
+            };
+            v *= float_pow(base, &e.eval(n), prec);
+        }
+        acc += v;
+    }
+    acc
+}
+
+/// b^e, with a base that the class guarantees to be ≥ 0 on the interval clamped at 0 when the
+/// exponent is not an integer (rounding can push cos(π/2) below 0), and 0^e = 0 for e > 0.
+fn float_pow(base: Float, e: &Rational, prec: u32) -> Float {
+    if *e.denom() == 1 {
+        if let Some(k) = e.numer().to_i32() {
+            return base.pow(k);
+        }
+    }
+    let base = base.max(&Float::with_val(prec, 0));
+    if base.is_zero() {
+        return if e.cmp0().is_gt() {
+            base
+        } else if e.is_zero() {
+            Float::with_val(prec, 1)
+        } else {
+            Float::with_val(prec, f64::INFINITY)
+        };
+    }
+    base.pow(&Float::with_val(prec, e))
+}
+
+/// F at a point of the class, from the exact value of each base (so cos(π/2) is 0, not a tiny
+/// number of either sign).
+fn form_float_at(
+    f: &super::substitution::Form,
+    p: &At,
+    n: &Rational,
+    prec: u32,
+) -> Result<Float, NotApplicable> {
+    let mut acc = Float::with_val(prec, 0);
+    for (pw, c) in f.terms() {
+        let mut v = c
+            .eval_float(n, prec)
+            .ok_or_else(|| NotApplicable::DivisionByZero(n.to_string()))?;
+        for (b, e) in pw {
+            let z = super::substitution::base_at(b, p).map_err(|e| NotApplicable::Outside(e.0))?;
+            let (a, r2) = z.float_parts(prec);
+            let base = a + r2;
+            let ev = e.eval(n);
+            if base.is_zero() && ev.cmp0().is_le() && !ev.is_zero() {
+                return Err(NotApplicable::DivisionByZero(n.to_string()));
+            }
+            v *= float_pow(base, &ev, prec);
+        }
+        acc += v;
+    }
+    Ok(acc)
+}
+
+fn reduced_numeric(r: &Reduced, n: &Rational, prec: u32) -> Result<Float, NotApplicable> {
+    let a =
+        r.lo.eval_float(n, prec)
+            .ok_or_else(|| NotApplicable::Outside("a bound".into()))?;
+    let b =
+        r.hi.eval_float(n, prec)
+            .ok_or_else(|| NotApplicable::Outside("a bound".into()))?;
+    let (a, b, sign) = if a <= b { (a, b, 1) } else { (b, a, -1) };
+    // Twice the precision near the endpoints keeps integrable singularities (x^(−1/2)) in reach.
+    let work = prec * 2;
+    let a2 = Float::with_val(work, &a);
+    let b2 = Float::with_val(work, &b);
+    let g = |x: &Float| form_float(&r.form, x, n, work);
+    let q = tanh_sinh(&g, &a2, &b2, work, prec.saturating_sub(24));
+    if !q.converged || !q.value.is_finite() {
+        return Err(NotApplicable::Outside(format!(
+            "quadrature did not converge at n = {n}"
+        )));
+    }
+    let v = Float::with_val(prec, &q.value);
+    Ok(if sign < 0 { -v } else { v })
 }

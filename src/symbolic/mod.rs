@@ -9,6 +9,7 @@ pub mod expr;
 pub mod poly;
 pub mod ratfunc;
 pub mod side;
+pub mod substitution;
 pub mod term;
 
 pub use affine::Affine;
