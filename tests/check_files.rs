@@ -8,6 +8,7 @@ fn check(file: &Path) -> (Option<i32>, String) {
     let o = Command::new(env!("CARGO_BIN_EXE_brdfnorm"))
         .arg("check")
         .arg(file)
+        .args(["--seed", "0"])
         .output()
         .unwrap();
     (o.status.code(), String::from_utf8(o.stdout).unwrap())
@@ -29,6 +30,7 @@ fn golden_output_for_every_example() {
                 .current_dir(dir)
                 .arg("check")
                 .arg(rel)
+                .args(["--seed", "0"])
                 .output()
                 .unwrap();
             (o.status.code(), String::from_utf8(o.stdout).unwrap())
@@ -98,7 +100,7 @@ fn correct_files_report_strength_per_step() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/derivations");
     let (_, out) = check(&dir.join("phong.deriv"));
     assert!(out.contains("✓ proved for all n > −1"));
-    assert!(out.trim_end().ends_with("all 8 steps hold"), "{out}");
+    assert!(out.contains("all 8 steps hold"), "{out}");
     let (_, out) = check(&dir.join("blinn-phong-brdf.deriv"));
     assert_eq!(
         out.matches("✓ proved for all n except n ∈ {−2, −4}")

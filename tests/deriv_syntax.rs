@@ -106,7 +106,7 @@ fn parse_errors_point_at_the_character() {
         (
             "tan(n)",
             1,
-            "unknown function 'tan'; known: cos, sin, sqrt, exp, ln",
+            "'tan' is not supported (functions: cos, sin, sqrt, exp, ln)",
         ),
         (
             "∫_0^inf t dt",
@@ -116,7 +116,7 @@ fn parse_errors_point_at_the_character() {
         (
             "∫_0^1 t",
             8,
-            "expected the differential (dθ, dt, dφ) closing the integral, found the end of the line",
+            "expected the differential (dx, dθ, dt, …) closing the integral, found the end of the line",
         ),
         ("[t]_0", 6, "expected '^', found the end of the line"),
         (
@@ -125,7 +125,11 @@ fn parse_errors_point_at_the_character() {
             "expected an operator or the end of the line, found ')'",
         ),
         // Found by the fuzzer: a function name used as a variable, printed as a call.
-        ("cos ln", 5, "'ln' is a function, not a value: write ln(…)"),
+        (
+            "cos ln",
+            7,
+            "expected the argument of ln, found the end of the line",
+        ),
     ];
     for &(src, col, msg) in cases {
         let e = parse_expr(src).unwrap_err();
@@ -153,7 +157,7 @@ fn file_errors_name_the_problem_and_the_line() {
             .message
             .starts_with("no derivation found")
     );
-    assert!(err(b"n: real\n").message.starts_with("no claims"));
+    assert!(err(b"n: real\n").message.starts_with("no derivation found"));
     let e = err(b"n: complex\nE = 1\n");
     assert_eq!((e.line, e.column), (1, 1));
     assert!(
@@ -161,18 +165,16 @@ fn file_errors_name_the_problem_and_the_line() {
             .starts_with("expected a header such as 'n: integer >= 0'")
     );
     let e = err(b"x: real\n");
-    assert_eq!(e.message, "the exponent must be called n, found 'x'");
+    assert_eq!(e.message, "expected '= expression' or 'NAME = expression'");
     let e = err(b"n: real\n= 1\n");
     assert_eq!(e.line, 2);
     assert!(
         e.message
             .starts_with("a continuation '= …' before any claim")
     );
-    let e = err(b"n: real\nE = 1\nE = 2\n");
-    assert_eq!(
-        (e.line, e.message.as_str()),
-        (3, "the claim 'E' is already defined")
-    );
+    // A name stated again continues its claim (as `derive --format latex` writes `E &= …`).
+    let f = parse_file(b"n: real\nE = 1\nE = 2\n").unwrap();
+    assert!(!f.claims[0].continues && f.claims[1].continues);
     let e = err(b"n: real\nE = (1 +\n");
     assert_eq!((e.line, e.column), (2, 9));
     let e = err(b"n: real\nE = 1\n  = \xff\xfe\n");
@@ -190,8 +192,10 @@ fn file_errors_name_the_problem_and_the_line() {
             .message
             .starts_with("the file has 11534336 bytes; at most 10485760 are accepted")
     );
-    let e = err(b"n: real\n2x = 1\n");
-    assert!(e.message.starts_with("expected a claim name before '='"));
+    // An equation whose left side is an expression is a chain of its own.
+    let f = parse_file(b"n: real\n2x = 1\n").unwrap();
+    assert_eq!(f.claims[0].name, "line 2");
+    assert_eq!(f.claims[0].lines.len(), 2);
 }
 
 fn verdicts(src: &str) -> brdfnorm::derivation::user::FileReport {
@@ -205,20 +209,24 @@ fn verdicts(src: &str) -> brdfnorm::derivation::user::FileReport {
 
 #[test]
 fn hard_inputs_get_a_verdict_not_a_hang() {
-    // A huge exponent is outside the class (exponents are bounded) and is checked numerically.
+    // A huge exponent is beyond the limits as written: undecided, never evaluated at n = 0 only.
     let r = verdicts("n: real > 0\nA = int(t^(1000000000 n), t, 0, 1)\n  = 1/(1000000000 n + 1)\n");
-    assert!(r.holds, "{:?}", r.lines[1].report);
+    assert!(!r.holds);
+    assert!(
+        matches!(&r.lines[1].verdict, brdfnorm::derivation::user::Verdict::Undecided { reason, .. } if reason.contains("limit")),
+        "{:?}",
+        r.lines[1].verdict
+    );
     // Reversed bounds are a sign, not an error.
     let r = verdicts("n: real > -1\nA = int(t^n, t, 1, 0)\n  = -1/(n+1)\n");
     assert!(r.holds && r.lines[1].report.symbolic == "proved");
-    // An unknown name cannot be checked: it is reported, never guessed.
+    // A free name is a variable of an identity, sampled like n: x + 1 = 2 is false.
     let r = verdicts("n: real\nA = x + 1\n  = 2\n");
     assert!(!r.holds);
-    assert!(
-        r.lines[1].report.symbolic.contains("unknown name 'x'"),
-        "{}",
-        r.lines[1].report.symbolic
-    );
+    assert!(matches!(
+        r.lines[1].verdict,
+        brdfnorm::derivation::user::Verdict::False { .. }
+    ));
     // Outside the symbolic class (an exponent quadratic in n) but exact once n is fixed.
     let r =
         verdicts("n: integer >= 0\nA = int(t^(n*n), t, 0, 1)\n  = 1/(n*n + 1)\n  = 1/(n^2 + 2)\n");

@@ -284,6 +284,12 @@ pub(crate) struct Vals {
 }
 
 pub(crate) fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
+    values_with(e, cfg, prec, false)
+}
+
+/// The values; with `cross_check`, a value the kernel decided is evaluated numerically at three
+/// points only.
+pub(crate) fn values_with(e: &Expr, cfg: &CheckConfig, prec: u32, cross_check: bool) -> Vals {
     let mut sides = Sides::new();
     let sym = e.eval_symbolic(&mut sides);
     let exact = (cfg.exact.0..=cfg.exact.1)
@@ -291,11 +297,22 @@ pub(crate) fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
         .map(|n| e.eval_exact(n))
         .collect();
     // Quadrature outside the convergence domain cannot converge and costs the most: skip it.
+    // A value the kernel decided needs only a cross-check: the three points nearest n = 6, where
+    // the lobes' integrands are smooth and quadrature is cheap; an undecided one gets every point.
+    let mut cross: Vec<usize> = (0..cfg.points.len()).collect();
+    if cross_check && sym.is_ok() {
+        let four = Rational::from(6);
+        cross.sort_by_key(|&k| Rational::from(&cfg.points[k] - &four).abs());
+        cross.truncate(3);
+    }
     let numeric = cfg
         .points
         .par_iter()
-        .map(|p| {
-            if sym.is_err() || sides.allows(p) {
+        .enumerate()
+        .map(|(k, p)| {
+            if !cross.contains(&k) {
+                Err(NotApplicable::Outside("decided symbolically".into()))
+            } else if sym.is_err() || sides.allows(p) {
                 e.eval_numeric(p, prec)
             } else {
                 Err(NotApplicable::Diverges(p.to_string()))

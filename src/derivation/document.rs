@@ -71,14 +71,7 @@ fn positions(text: &[char]) -> Vec<(usize, usize)> {
 }
 
 fn starts(text: &[char], i: usize, pat: &str) -> bool {
-    let mut k = i;
-    for p in pat.chars() {
-        if text.get(k) != Some(&p) {
-            return false;
-        }
-        k += 1;
-    }
-    true
+    (i..).zip(pat.chars()).all(|(k, p)| text.get(k) == Some(&p))
 }
 
 /// A domain comment (`n: real > -1`) or none.
@@ -336,7 +329,7 @@ fn markdown_items(
                     }
                     l = le + 1;
                 }
-                if info.trim().split_whitespace().next() == Some("deriv") {
+                if info.split_whitespace().next() == Some("deriv") {
                     deriv_rows(
                         &text[body_start..close],
                         &pos[body_start..close],

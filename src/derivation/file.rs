@@ -233,7 +233,7 @@ fn claim_name(p: &Piece) -> Option<String> {
 /// use brdfnorm::derivation::file::parse_document;
 /// let tex = "% n: real > -1\n\\begin{align}\nE &= 2\\pi \\int_0^1 x^n \\,dx \\\\\n  &= \\frac{2\\pi}{n+1}\n\\end{align}\n";
 /// let f = parse_document(tex.as_bytes(), Kind::Tex, None).unwrap();
-/// assert_eq!((f.claims[0].lines[1].line, f.claims[0].lines[1].column), (4, 7));
+/// assert_eq!((f.claims[0].lines[1].line, f.claims[0].lines[1].column), (4, 6));
 /// ```
 pub fn parse_document(
     bytes: &[u8],
@@ -347,7 +347,14 @@ pub fn parse_document(
         } else {
             Head::Anonymous
         };
-        let at_pos = first.start();
+        let at_pos = if first.is_blank() {
+            row.chars
+                .iter()
+                .position(|c| !c.is_whitespace() && *c != '&')
+                .map_or((0, 0), |k| row.pos[k])
+        } else {
+            first.start()
+        };
         if !matches!(head, Head::Anonymous) {
             // The name is not an expression of the chain.
         } else {
@@ -394,7 +401,7 @@ pub fn parse_document(
             let ast = parse_expr_in(&body, &dialect).map_err(|e| {
                 let k = (lead + e.column - 1).min(p.pos.len().saturating_sub(1));
                 let mut place = p.pos.get(k).copied().unwrap_or(chain.at);
-                if lead + e.column - 1 >= p.pos.len() {
+                if lead + e.column > p.pos.len() {
                     // At the end of the expression: just after its last character.
                     place.1 += 1;
                 }

@@ -253,7 +253,12 @@ fn lower_integral(
         Bounds::Plain(z(&lo_c)?, z(&hi_c)?)
     };
     let parts = reduce(&form, &bounds)?;
+    let ends = match &bounds {
+        Bounds::Angle(a, b) => (At::Angle(a.clone()), At::Angle(b.clone())),
+        Bounds::Plain(a, b) => (At::Plain(a.clone()), At::Plain(b.clone())),
+    };
     Ok(Expr::Reduced(Box::new(Reduced {
+        ends,
         parts,
         form,
         var: var.to_string(),
@@ -323,7 +328,7 @@ fn form_of(a: &Ast, v: &str) -> Result<Form, OutOfClass> {
                 .filter(|_| p.len() == 1 && p.get(&Base::var()) == Some(&Affine::constant(1)))
                 .ok_or_else(|| out(format!("{}({x}): the argument must be k·{v}", f_name(*f))))?;
             let (k, sign) = if k.cmp0().is_lt() {
-                (Rational::from(-k), if *f == Func::Sin { -1 } else { 1 })
+                ((-k), if *f == Func::Sin { -1 } else { 1 })
             } else {
                 (k, 1)
             };

@@ -534,8 +534,11 @@ impl Parser {
             Tok::Sym('∬') => {
                 let col = self.col();
                 self.bump();
-                if self.eat('_') && matches!(self.peek(), Tok::Ident(s) if s == "Ω") {
-                    self.back();
+                if *self.peek() == Tok::Sym('_')
+                    && (matches!(self.peek_at(1), Tok::Ident(s) if s == "Ω")
+                        || *self.peek_at(1) == Tok::Sym('{')
+                            && matches!(self.peek_at(2), Tok::Ident(s) if s == "Ω"))
+                {
                     self.integral_sub()
                 } else {
                     Err(ParseError {
@@ -673,7 +676,14 @@ impl Parser {
     fn integral_sub(&mut self) -> PResult {
         let col = self.col();
         let (lo, hi) = if self.eat('_') {
-            if matches!(self.peek(), Tok::Ident(s) if s == "Ω") {
+            let braced_omega = *self.peek() == Tok::Sym('{')
+                && matches!(self.peek_at(1), Tok::Ident(s) if s == "Ω")
+                && *self.peek_at(2) == Tok::Sym('}');
+            if braced_omega {
+                self.bump();
+                self.bump();
+            }
+            if braced_omega || matches!(self.peek(), Tok::Ident(s) if s == "Ω") {
                 self.bump();
                 let body = self.expr()?;
                 return match self.bump() {

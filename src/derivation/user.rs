@@ -16,7 +16,7 @@ use rug::{Float, Rational};
 use serde::Serialize;
 
 use super::Rule;
-use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values};
+use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values_with};
 use super::file::{DerivFile, Domain, Line};
 use super::lower::{Names, check_limits, eval_numeric, lower};
 use super::syntax::Ast;
@@ -284,7 +284,11 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
     let vals: Vec<Option<Vals>> = lowered
         .par_iter()
         .zip(&flat)
-        .map(|(e, x)| e.as_ref().ok().map(|e| values(e, &cfgs[x.cfg], prec)))
+        .map(|(e, x)| {
+            e.as_ref()
+                .ok()
+                .map(|e| values_with(e, &cfgs[x.cfg], prec, true))
+        })
         .collect();
     let mut lines: Vec<LineReport> = Vec::with_capacity(flat.len());
     // The last line of each chain position that held: the anchor after a false step.

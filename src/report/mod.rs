@@ -308,9 +308,14 @@ pub fn check_text(r: &crate::derivation::user::FileReport, sources: &str) -> Str
                         "this step does not hold against line {against}, the last line that held"
                     )
                 };
+                let before_is = if Some(*against) == before {
+                    "the line before is".to_string()
+                } else {
+                    format!("line {against} is")
+                };
                 let note = match witness {
                     Some(w) => format!(
-                        "at n = {}: line {against} is {}, this line is {}",
+                        "at n = {}: {before_is} {}, this line is {}",
                         w.n, w.lhs, w.rhs
                     ),
                     None => "the two sides differ as functions of n".into(),

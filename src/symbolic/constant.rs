@@ -220,7 +220,7 @@ impl Closed {
         let nq = Rational::from(n);
         self.terms
             .keys()
-            .all(|b| Rational::from(b.two().eval(&nq) * 2u32).denom() == &1u32)
+            .all(|b| (b.two().eval(&nq) * 2u32).denom() == &1u32)
     }
 
     /// The exact value at integer n, by π power: Σ over π^p of an element of Q(√2).

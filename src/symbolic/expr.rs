@@ -1025,38 +1025,13 @@ fn surd_rational_pow(z: &Surd, t: &Rational) -> Option<QSqrt2<Rational>> {
         .filter(|_| e.numer().to_i64().is_some())
 }
 
-/// The integrand of a reduced integral at a real point, directly from its bases.
-fn form_float(f: &super::substitution::Form, x: &Float, n: &Rational, prec: u32) -> Float {
-    use super::substitution::Base;
-    let mut acc = Float::with_val(prec, 0);
-    for (p, c) in f.terms() {
-        let Some(mut v) = c.eval_float(n, prec) else {
-            return Float::with_val(prec, f64::NAN);
-        };
-        for (b, e) in p {
-            let base = match b {
-                Base::Lin(a, bb) => Float::with_val(prec, x * bb) + a,
-                Base::Cos(a, bb, k) => {
-                    Float::with_val(prec, Float::with_val(prec, x * k).cos()) * bb + a
-                }
-                Base::Sin(a, bb, k) => {
-                    Float::with_val(prec, Float::with_val(prec, x * k).sin()) * bb + a
-                }
-            };
-            v *= float_pow(base, &e.eval(n), prec);
-        }
-        acc += v;
-    }
-    acc
-}
-
 /// b^e, with a base that the class guarantees to be ≥ 0 on the interval clamped at 0 when the
 /// exponent is not an integer (rounding can push cos(π/2) below 0), and 0^e = 0 for e > 0.
 fn float_pow(base: Float, e: &Rational, prec: u32) -> Float {
-    if *e.denom() == 1 {
-        if let Some(k) = e.numer().to_i32() {
-            return base.pow(k);
-        }
+    if *e.denom() == 1
+        && let Some(k) = e.numer().to_i32()
+    {
+        return base.pow(k);
     }
     let base = base.max(&Float::with_val(prec, 0));
     if base.is_zero() {
@@ -1099,6 +1074,75 @@ fn form_float_at(
     Ok(acc)
 }
 
+/// The integrand at distance s from an exact endpoint e, in direction dir: every base is its
+/// exact value at e plus the change over s (cos(k(e ± s)) by the addition formula), so that
+/// nodes a few ulps from the endpoint keep their relative accuracy — what tanh–sinh needs for an
+/// integrable endpoint singularity such as cos^(−1/2)θ at π/2.
+fn form_float_from(
+    f: &super::substitution::Form,
+    e: &At,
+    dir: i32,
+    s: &Float,
+    n: &Rational,
+    prec: u32,
+) -> Float {
+    use super::substitution::{Base, cos_pi, sin_pi};
+    let ds = Float::with_val(prec, s * dir);
+    let exact = |z: Surd| {
+        let (a, b) = z.float_parts(prec);
+        a + b
+    };
+    let mut acc = Float::with_val(prec, 0);
+    for (p, c) in f.terms() {
+        let Some(mut v) = c.eval_float(n, prec) else {
+            return Float::with_val(prec, f64::NAN);
+        };
+        for (b, ex) in p {
+            let base = match (b, e) {
+                (Base::Lin(a, bb), At::Plain(w)) => {
+                    exact(w.scale(bb).add(&Surd::rational(a.clone())))
+                        + Float::with_val(prec, &ds * bb)
+                }
+                (Base::Lin(a, bb), At::Angle(r)) => {
+                    let x = Float::with_val(prec, Constant::Pi) * Float::with_val(prec, r) + &ds;
+                    x * bb + a
+                }
+                (Base::Cos(a, bb, k) | Base::Sin(a, bb, k), At::Angle(r)) => {
+                    let kr = Rational::from(k * r);
+                    let pi = Float::with_val(prec, Constant::Pi);
+                    let (c0, s0) = match (cos_pi(&kr), sin_pi(&kr)) {
+                        (Some(c0), Some(s0)) => (exact(c0), exact(s0)),
+                        _ => {
+                            let x = pi * Float::with_val(prec, &kr);
+                            (
+                                Float::with_val(prec, x.cos_ref()),
+                                Float::with_val(prec, x.sin_ref()),
+                            )
+                        }
+                    };
+                    let kd = Float::with_val(prec, &ds * k);
+                    let (cd, sd) = (
+                        Float::with_val(prec, kd.cos_ref()),
+                        Float::with_val(prec, kd.sin_ref()),
+                    );
+                    let t = if matches!(b, Base::Cos(..)) {
+                        Float::with_val(prec, &c0 * &cd) - Float::with_val(prec, &s0 * &sd)
+                    } else {
+                        Float::with_val(prec, &s0 * &cd) + Float::with_val(prec, &c0 * &sd)
+                    };
+                    t * bb + a
+                }
+                (Base::Cos(..) | Base::Sin(..), At::Plain(_)) => {
+                    return Float::with_val(prec, f64::NAN);
+                }
+            };
+            v *= float_pow(base, &ex.eval(n), prec);
+        }
+        acc += v;
+    }
+    acc
+}
+
 fn reduced_numeric(r: &Reduced, n: &Rational, prec: u32) -> Result<Float, NotApplicable> {
     let a =
         r.lo.eval_float(n, prec)
@@ -1106,18 +1150,23 @@ fn reduced_numeric(r: &Reduced, n: &Rational, prec: u32) -> Result<Float, NotApp
     let b =
         r.hi.eval_float(n, prec)
             .ok_or_else(|| NotApplicable::Outside("a bound".into()))?;
-    let (a, b, sign) = if a <= b { (a, b, 1) } else { (b, a, -1) };
-    // Twice the precision near the endpoints keeps integrable singularities (x^(−1/2)) in reach.
-    let work = prec * 2;
-    let a2 = Float::with_val(work, &a);
-    let b2 = Float::with_val(work, &b);
-    let g = |x: &Float| form_float(&r.form, x, n, work);
-    let q = tanh_sinh(&g, &a2, &b2, work, prec.saturating_sub(24));
-    if !q.converged || !q.value.is_finite() {
-        return Err(NotApplicable::Outside(format!(
-            "quadrature did not converge at n = {n}"
-        )));
+    let dir = if a <= b { 1 } else { -1 };
+    let half = Float::with_val(prec, &b - &a).abs() / 2u32;
+    if half.is_zero() {
+        return Ok(Float::with_val(prec, 0));
     }
-    let v = Float::with_val(prec, &q.value);
-    Ok(if sign < 0 { -v } else { v })
+    // Each half measured from its own endpoint.
+    let zero = Float::with_val(prec, 0);
+    let mut total = Float::with_val(prec, 0);
+    for (end, d) in [(&r.ends.0, dir), (&r.ends.1, -dir)] {
+        let g = |s: &Float| form_float_from(&r.form, end, d, s, n, prec);
+        let q = tanh_sinh(&g, &zero, &half, prec, prec.saturating_sub(24));
+        if !q.converged || !q.value.is_finite() {
+            return Err(NotApplicable::Outside(format!(
+                "quadrature did not converge at n = {n}"
+            )));
+        }
+        total += q.value;
+    }
+    Ok(if dir < 0 { -total } else { total })
 }

@@ -272,7 +272,7 @@ pub fn cos_pi(r: &Rational) -> Option<Surd> {
     // Reduce r to [0, 2).
     let two = Rational::from(2);
     let q = Rational::from(r / &two).floor();
-    let r = Rational::from(r - q * &two);
+    let r = r - q * &two;
     let half_sqrt2 = Surd::new(Rational::new(), Rational::from((1, 2)));
     let table: [(Rational, Surd); 12] = [
         (Rational::from(0), Surd::one()),
@@ -336,7 +336,7 @@ pub fn rational_pow(v: &Rational, e: &Affine) -> Result<Closed, OutOfClass> {
     match e.as_constant() {
         Some(m) if *m.denom() == 1 && m.numer().to_i64().is_some_and(|m| m.abs() <= 64) => {
             let m = m.numer().to_i64().expect("small");
-            let p = Rational::from(v.clone().pow(m.unsigned_abs() as u32));
+            let p = v.clone().pow(m.unsigned_abs() as u32);
             Ok(Closed::rational(if m < 0 { p.recip() } else { p }))
         }
         _ => Err(out(format!(
@@ -443,7 +443,7 @@ fn reduce_affine(
         factors.iter().partition(|(_, _, e)| natural(e).is_some());
     let mut root: Option<Rational> = None;
     for (a, b, _) in &powers {
-        let r = Rational::from(-a.clone() / b.clone());
+        let r = -a.clone() / b.clone();
         match &root {
             None => root = Some(r),
             Some(x) if *x == r => {}
@@ -482,7 +482,7 @@ fn reduce_affine(
             let m = integer(e).ok_or_else(|| {
                 out("a negative base to a non-integer power: not real for non-integer n")
             })?;
-            let mag = rational_pow(&Rational::from(-v), e)?;
+            let mag = rational_pow(&(-v), e)?;
             if m % 2 == 0 { mag } else { mag.neg() }
         };
         k = k.mul(&c);
@@ -493,7 +493,7 @@ fn reduce_affine(
     for (a, b, e) in &poly {
         let m = natural(e).expect("natural");
         p = p.mul(&lin_pow(
-            &Rational::from(a + Rational::from(b * &r)),
+            &(a + Rational::from(b * &r)),
             &Rational::from(b * &sig),
             m,
         ));
@@ -566,7 +566,7 @@ fn turning_points(r0: &Rational, r1: &Rational, sine: bool) -> Vec<Rational> {
         Rational::new()
     };
     // Turning points at offset + k.
-    let mut k = Rational::from(lo - offset.clone()).floor() + offset.clone();
+    let mut k = (lo - offset.clone()).floor() + offset.clone();
     let mut pts = Vec::new();
     while k < *hi {
         if k > *lo {
@@ -666,7 +666,7 @@ fn reduce_angle(
     }
     // ψ = k0·v: dv = dψ/k0, ψ from k0·r0·π to k0·r1·π.
     let (p0, p1) = (Rational::from(&k0 * r0), Rational::from(&k0 * r1));
-    let scale = Closed::rational(Rational::from(k0.clone().recip()));
+    let scale = Closed::rational(k0.clone().recip());
     let coef = coef.mul(&scale);
     let power_factors: Vec<(Rational, Rational, Affine)> = powers
         .iter()
@@ -931,9 +931,11 @@ pub struct Reduced {
     pub lo: Closed,
     /// Upper bound.
     pub hi: Closed,
+    /// The bounds as exact points, for a quadrature that measures from each endpoint.
+    pub ends: (At, At),
 }
 
-/// [F]_lo^hi in any variable: F at two points of the class.
+/// \[F\]_lo^hi in any variable: F at two points of the class.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Evaluated {
     /// F.
