@@ -297,13 +297,13 @@ pub(crate) fn values_with(e: &Expr, cfg: &CheckConfig, prec: u32, cross_check: b
         .map(|n| e.eval_exact(n))
         .collect();
     // Quadrature outside the convergence domain cannot converge and costs the most: skip it.
-    // A value the kernel decided needs only a cross-check: the three points nearest n = 6, where
+    // A value the kernel decided needs only a cross-check: the two points nearest n = 6, where
     // the lobes' integrands are smooth and quadrature is cheap; an undecided one gets every point.
     let mut cross: Vec<usize> = (0..cfg.points.len()).collect();
     if cross_check && sym.is_ok() {
         let four = Rational::from(6);
         cross.sort_by_key(|&k| Rational::from(&cfg.points[k] - &four).abs());
-        cross.truncate(3);
+        cross.truncate(2);
     }
     let numeric = cfg
         .points

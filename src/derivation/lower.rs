@@ -112,12 +112,12 @@ pub fn lower(a: &Ast, names: &Names) -> Result<Expr, OutOfClass> {
                 let c = lower_closed(x).map_err(|_| out("a bound outside the class"))?;
                 point(&form, &c)
             };
-            Expr::Evaluated(Box::new(Evaluated {
-                lo: at(lo)?,
-                hi: at(hi)?,
-                form,
-                var: v,
-            }))
+            let (lo, hi) = (at(lo)?, at(hi)?);
+            let e = Evaluated::new(form, v, lo, hi);
+            if let Err(why) = &e.value {
+                return Err(why.clone());
+            }
+            Expr::Evaluated(Box::new(e))
         }
     })
 }
@@ -654,16 +654,53 @@ fn eval(
                     }
                 }
             };
-            let (l, h) = (go(lo, env)?, go(hi, env)?);
-            env.push((v.clone(), h));
-            let top = go(body, env)?;
-            env.pop();
-            env.push((v, l));
-            let bottom = go(body, env)?;
-            env.pop();
-            top - bottom
+            // A bound that is a constant of the class is substituted as written, so that
+            // cos(π/2) evaluates to 0 exactly; any other bound is bound as a number.
+            let at = |b: &Ast, env: &mut Vec<(String, Float)>| -> Result<Float, String> {
+                if lower_closed(b).is_ok() {
+                    go(&subst_var(body, &v, b), env)
+                } else {
+                    let x = go(b, env)?;
+                    env.push((v.clone(), x));
+                    let r = go(body, env);
+                    env.pop();
+                    r
+                }
+            };
+            at(hi, env)? - at(lo, env)?
         }
     })
+}
+
+/// `a` with the free variable `v` replaced by the expression `by`.
+fn subst_var(a: &Ast, v: &str, by: &Ast) -> Ast {
+    let r = |x: &Ast| Box::new(subst_var(x, v, by));
+    match a {
+        Ast::Var(s) if s == v => by.clone(),
+        Ast::Num(_) | Ast::Var(_) | Ast::Pi => a.clone(),
+        Ast::Neg(x) => Ast::Neg(r(x)),
+        Ast::Add(x, y) => Ast::Add(r(x), r(y)),
+        Ast::Sub(x, y) => Ast::Sub(r(x), r(y)),
+        Ast::Mul(x, y) => Ast::Mul(r(x), r(y)),
+        Ast::Div(x, y) => Ast::Div(r(x), r(y)),
+        Ast::Pow(x, y) => Ast::Pow(r(x), r(y)),
+        Ast::Call(f, x) => Ast::Call(*f, r(x)),
+        // An inner integral or bracket in the same variable binds it.
+        Ast::Int { var, .. } | Ast::Bracket { var: Some(var), .. } if var == v => a.clone(),
+        Ast::Int { body, var, lo, hi } => Ast::Int {
+            body: r(body),
+            var: var.clone(),
+            lo: r(lo),
+            hi: r(hi),
+        },
+        Ast::Hemisphere(x) => Ast::Hemisphere(r(x)),
+        Ast::Bracket { body, var, lo, hi } => Ast::Bracket {
+            body: r(body),
+            var: var.clone(),
+            lo: r(lo),
+            hi: r(hi),
+        },
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -723,7 +760,8 @@ fn integrate(
             }
         }
     };
-    let q = tanh_sinh(&f, &a, &b, prec, prec.saturating_sub(24));
+    // The check compares D = prec/3.32 − 20 digits: 15 guard digits suffice for the value.
+    let q = tanh_sinh(&f, &a, &b, prec, prec.saturating_sub(50));
     if let Some(m) = err.into_inner() {
         return Err(m);
     }

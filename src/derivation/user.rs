@@ -136,10 +136,12 @@ pub fn sample_points(domain: &Domain, seed: u64) -> Vec<Rational> {
     let (base, spans): (Rational, Vec<(f64, f64)>) = match &domain.lower {
         Some((l, _)) => (
             l.clone(),
+            // Not closer than 1/2 to the bound: there the lobes' integrands have endpoint
+            // singularities of order up to −1/2, which quadrature still resolves.
             vec![
-                (0.0, 0.5),
-                (0.5, 1.5),
-                (1.5, 3.0),
+                (0.5, 1.0),
+                (1.0, 2.0),
+                (2.0, 3.0),
                 (3.0, 6.0),
                 (6.0, 11.0),
                 (11.0, 20.0),
@@ -290,6 +292,7 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                 .map(|e| values_with(e, &cfgs[x.cfg], prec, true))
         })
         .collect();
+    let cache = NumericCache::default();
     let mut lines: Vec<LineReport> = Vec::with_capacity(flat.len());
     // The last line of each chain position that held: the anchor after a false step.
     let mut anchor_of: Vec<usize> = Vec::with_capacity(flat.len());
@@ -330,6 +333,7 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                     prec,
                     &defs,
                     opt,
+                    &cache,
                 );
                 anchor_of.push(if v.holds() { k } else { anchor_of[p] });
                 v
@@ -375,6 +379,7 @@ fn step(
     prec: u32,
     defs: &HashMap<String, Ast>,
     opt: &Options,
+    cache: &NumericCache,
 ) -> Verdict {
     let against = flat[a].line.line;
     for lim in [&limits[a], &limits[k]] {
@@ -404,6 +409,7 @@ fn step(
             prec,
             defs,
             domain,
+            cache,
         ),
     }
     // Under an integer domain only the integers count: a symbolic difference between the real
@@ -511,9 +517,15 @@ fn free_names(a: &Ast, defs: &HashMap<String, Ast>, out: &mut BTreeSet<String>) 
     }
 }
 
+/// Numeric values of lines outside the class, by (expression, point, sampled free variables): a
+/// line compared twice (with the line before and after it), or an expression written on several
+/// lines, is evaluated once.
+type NumericCache = std::sync::Mutex<HashMap<(String, String, String), Result<Float, String>>>;
+
 /// The numeric check for lines outside the class: both sides by direct evaluation at the sample
 /// points (every integer of the range for an integer domain), compared to D digits; and exactly
 /// at each integer n where fixing n brings both lines into the class.
+#[allow(clippy::too_many_arguments)]
 fn numeric_only(
     rep: &mut StepReport,
     a: &Ast,
@@ -522,6 +534,7 @@ fn numeric_only(
     prec: u32,
     defs: &HashMap<String, Ast>,
     domain: &Domain,
+    cache: &NumericCache,
 ) {
     rep.symbolic = "not decided (outside the symbolic class)".into();
     // Exact at each integer n: with n fixed, exponents such as n² become constants and the line
@@ -585,12 +598,16 @@ fn numeric_only(
                     })
                     .collect();
                 let env: Vec<(String, Float)> = free.iter().cloned().zip(vars.clone()).collect();
-                (
-                    p.clone(),
-                    vars,
-                    eval_numeric(a, p, prec, defs, &env),
-                    eval_numeric(b, p, prec, defs, &env),
-                )
+                let key = |ast: &Ast| (ast.to_string(), format!("{p}#{i}"), free.join(","));
+                let value = |ast: &Ast| {
+                    if let Some(v) = cache.lock().expect("cache").get(&key(ast)) {
+                        return v.clone();
+                    }
+                    let v = eval_numeric(ast, p, prec, defs, &env);
+                    cache.lock().expect("cache").insert(key(ast), v.clone());
+                    v
+                };
+                (p.clone(), vars, value(a), value(b))
             })
             .collect()
     };

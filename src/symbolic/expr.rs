@@ -13,7 +13,7 @@ use rug::{Float, Rational};
 use super::affine::Affine;
 use super::constant::{Canon, Closed};
 use super::side::Sides;
-use super::substitution::{At, Evaluated, PowerPart, Reduced, Surd, form_at, power_integral};
+use super::substitution::{At, Evaluated, PowerPart, Reduced, Surd, power_integral};
 use super::term::{Atom, Bound, Integrand, OutOfClass, Var};
 use crate::exact::{HalfPoly, Point, QSqrt2, WithLn2};
 use crate::numeric::quadrature::tanh_sinh;
@@ -278,7 +278,9 @@ impl Expr {
                 Canon::closed(acc)
             }
             Expr::Evaluated(b) => {
-                Canon::closed(form_at(&b.form, &b.hi, sides)?.sub(&form_at(&b.form, &b.lo, sides)?))
+                let (c, s) = b.value.clone()?;
+                sides.extend(&s);
+                Canon::closed(c)
             }
         };
         for p in canon.poles() {
@@ -343,14 +345,14 @@ impl Expr {
                 Ok::<_, NotApplicable>(acc.add(&power_part_exact(p, n)?))
             })?,
             Expr::Evaluated(b) => {
-                let mut sides = Sides::new();
-                let c = form_at(&b.form, &b.hi, &mut sides)
-                    .and_then(|h| Ok(h.sub(&form_at(&b.form, &b.lo, &mut sides)?)))
-                    .map_err(|e| NotApplicable::Outside(e.0))?;
+                let (c, sides) = b
+                    .value
+                    .as_ref()
+                    .map_err(|e| NotApplicable::Outside(e.0.clone()))?;
                 if !sides.admits(&Rational::from(n)) {
                     return Err(NotApplicable::Diverges(n.to_string()));
                 }
-                ExactVal::from_closed(&c, n)?
+                ExactVal::from_closed(c, n)?
             }
         })
     }
@@ -1074,66 +1076,101 @@ fn form_float_at(
     Ok(acc)
 }
 
-/// The integrand at distance s from an exact endpoint e, in direction dir: every base is its
-/// exact value at e plus the change over s (cos(k(e ± s)) by the addition formula), so that
+/// A base of the integrand measured from an exact endpoint e: its value there and how it
+/// changes over a distance s, precomputed once per quadrature.
+enum FromEnd {
+    /// a + b·(w + ds): `at` = a + b·w exactly.
+    Lin { at: Float, b: Rational },
+    /// a + b·trig(k(x + ds)) with c₀ = cos kx, s₀ = sin kx exactly; `sine` for sin.
+    Trig {
+        a: Rational,
+        b: Rational,
+        k: Rational,
+        c0: Float,
+        s0: Float,
+        sine: bool,
+    },
+}
+
+fn from_end(b: &super::substitution::Base, e: &At, prec: u32) -> FromEnd {
+    use super::substitution::{Base, cos_pi, sin_pi};
+    let exact = |z: Surd| {
+        let (a, b) = z.float_parts(prec);
+        a + b
+    };
+    match (b, e) {
+        (Base::Lin(a, bb), At::Plain(w)) => FromEnd::Lin {
+            at: exact(w.scale(bb).add(&Surd::rational(a.clone()))),
+            b: bb.clone(),
+        },
+        (Base::Lin(a, bb), At::Angle(r)) => FromEnd::Lin {
+            at: Float::with_val(prec, Constant::Pi) * Float::with_val(prec, r) * bb + a,
+            b: bb.clone(),
+        },
+        (Base::Cos(a, bb, k) | Base::Sin(a, bb, k), e) => {
+            let r = match e {
+                At::Angle(r) => r.clone(),
+                At::Plain(_) => Rational::new(),
+            };
+            let x = Rational::from(k * &r);
+            let (c0, s0) = match (cos_pi(&x), sin_pi(&x)) {
+                (Some(c0), Some(s0)) => (exact(c0), exact(s0)),
+                _ => {
+                    let t = Float::with_val(prec, Constant::Pi) * Float::with_val(prec, &x);
+                    (
+                        Float::with_val(prec, t.cos_ref()),
+                        Float::with_val(prec, t.sin_ref()),
+                    )
+                }
+            };
+            FromEnd::Trig {
+                a: a.clone(),
+                b: bb.clone(),
+                k: k.clone(),
+                c0,
+                s0,
+                sine: matches!(b, Base::Sin(..)),
+            }
+        }
+    }
+}
+
+/// The integrand at distance s from an exact endpoint, in direction dir: every base is its exact
+/// value at the endpoint plus the change over s (cos(k(e ± s)) by the addition formula), so that
 /// nodes a few ulps from the endpoint keep their relative accuracy — what tanh–sinh needs for an
 /// integrable endpoint singularity such as cos^(−1/2)θ at π/2.
 fn form_float_from(
-    f: &super::substitution::Form,
-    e: &At,
+    terms: &[(Closed, Vec<(FromEnd, Affine)>)],
     dir: i32,
     s: &Float,
     n: &Rational,
     prec: u32,
 ) -> Float {
-    use super::substitution::{Base, cos_pi, sin_pi};
     let ds = Float::with_val(prec, s * dir);
-    let exact = |z: Surd| {
-        let (a, b) = z.float_parts(prec);
-        a + b
-    };
     let mut acc = Float::with_val(prec, 0);
-    for (p, c) in f.terms() {
+    for (c, bases) in terms {
         let Some(mut v) = c.eval_float(n, prec) else {
             return Float::with_val(prec, f64::NAN);
         };
-        for (b, ex) in p {
-            let base = match (b, e) {
-                (Base::Lin(a, bb), At::Plain(w)) => {
-                    exact(w.scale(bb).add(&Surd::rational(a.clone())))
-                        + Float::with_val(prec, &ds * bb)
-                }
-                (Base::Lin(a, bb), At::Angle(r)) => {
-                    let x = Float::with_val(prec, Constant::Pi) * Float::with_val(prec, r) + &ds;
-                    x * bb + a
-                }
-                (Base::Cos(a, bb, k) | Base::Sin(a, bb, k), At::Angle(r)) => {
-                    let kr = Rational::from(k * r);
-                    let pi = Float::with_val(prec, Constant::Pi);
-                    let (c0, s0) = match (cos_pi(&kr), sin_pi(&kr)) {
-                        (Some(c0), Some(s0)) => (exact(c0), exact(s0)),
-                        _ => {
-                            let x = pi * Float::with_val(prec, &kr);
-                            (
-                                Float::with_val(prec, x.cos_ref()),
-                                Float::with_val(prec, x.sin_ref()),
-                            )
-                        }
-                    };
+        for (b, ex) in bases {
+            let base = match b {
+                FromEnd::Lin { at, b } => Float::with_val(prec, &ds * b) + at,
+                FromEnd::Trig {
+                    a,
+                    b,
+                    k,
+                    c0,
+                    s0,
+                    sine,
+                } => {
                     let kd = Float::with_val(prec, &ds * k);
-                    let (cd, sd) = (
-                        Float::with_val(prec, kd.cos_ref()),
-                        Float::with_val(prec, kd.sin_ref()),
-                    );
-                    let t = if matches!(b, Base::Cos(..)) {
-                        Float::with_val(prec, &c0 * &cd) - Float::with_val(prec, &s0 * &sd)
+                    let (sd, cd) = kd.sin_cos(Float::new(prec));
+                    let t = if *sine {
+                        Float::with_val(prec, s0 * &cd) + Float::with_val(prec, c0 * &sd)
                     } else {
-                        Float::with_val(prec, &s0 * &cd) + Float::with_val(prec, &c0 * &sd)
+                        Float::with_val(prec, c0 * &cd) - Float::with_val(prec, s0 * &sd)
                     };
-                    t * bb + a
-                }
-                (Base::Cos(..) | Base::Sin(..), At::Plain(_)) => {
-                    return Float::with_val(prec, f64::NAN);
+                    t * b + a
                 }
             };
             v *= float_pow(base, &ex.eval(n), prec);
@@ -1155,12 +1192,37 @@ fn reduced_numeric(r: &Reduced, n: &Rational, prec: u32) -> Result<Float, NotApp
     if half.is_zero() {
         return Ok(Float::with_val(prec, 0));
     }
-    // Each half measured from its own endpoint.
+    // The check compares D = prec/3.32 − 20 digits: 15 guard digits suffice for the value.
+    let target = prec.saturating_sub(50);
     let zero = Float::with_val(prec, 0);
+    let vanishes = |e: &At| {
+        r.form.terms().any(|(p, _)| {
+            p.keys()
+                .any(|b| super::substitution::base_at(b, e).is_ok_and(|z| z.is_zero()))
+        })
+    };
+    let halves: Vec<(&At, i32, Float)> = if vanishes(&r.ends.1) {
+        // A base vanishing at the upper end: each half measured from its own endpoint.
+        vec![(&r.ends.0, dir, half.clone()), (&r.ends.1, -dir, half)]
+    } else {
+        vec![(&r.ends.0, dir, half * 2u32)]
+    };
     let mut total = Float::with_val(prec, 0);
-    for (end, d) in [(&r.ends.0, dir), (&r.ends.1, -dir)] {
-        let g = |s: &Float| form_float_from(&r.form, end, d, s, n, prec);
-        let q = tanh_sinh(&g, &zero, &half, prec, prec.saturating_sub(24));
+    for (end, d, len) in halves {
+        let terms: Vec<(Closed, Vec<(FromEnd, Affine)>)> = r
+            .form
+            .terms()
+            .map(|(p, c)| {
+                (
+                    c.clone(),
+                    p.iter()
+                        .map(|(b, e)| (from_end(b, end, prec), e.clone()))
+                        .collect(),
+                )
+            })
+            .collect();
+        let g = |s: &Float| form_float_from(&terms, d, s, n, prec);
+        let q = tanh_sinh(&g, &zero, &len, prec, target);
         if !q.converged || !q.value.is_finite() {
             return Err(NotApplicable::Outside(format!(
                 "quadrature did not converge at n = {n}"

@@ -946,6 +946,25 @@ pub struct Evaluated {
     pub lo: At,
     /// Upper point.
     pub hi: At,
+    /// F(hi) − F(lo) as a constant with its side conditions, computed once at construction.
+    pub value: Result<(Closed, Sides), OutOfClass>,
+}
+
+impl Evaluated {
+    /// \[F\]_lo^hi for F in the variable `var`.
+    pub fn new(form: Form, var: String, lo: At, hi: At) -> Evaluated {
+        let mut sides = Sides::new();
+        let value = form_at(&form, &hi, &mut sides)
+            .and_then(|h| Ok(h.sub(&form_at(&form, &lo, &mut sides)?)))
+            .map(|c| (c, sides));
+        Evaluated {
+            form,
+            var,
+            lo,
+            hi,
+            value,
+        }
+    }
 }
 
 /// A point of a variable: rπ for an angle, a + b√2 otherwise.

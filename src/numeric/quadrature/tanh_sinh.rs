@@ -42,7 +42,9 @@ pub(super) fn clear_cache() {
 /// s(±t) = 1/(1 + q) and q/(1 + q), and both weights are (π/2)·cosh t·2q/(1 + q)².
 fn level_nodes(prec: u32, level: u32) -> Level {
     let pi = Float::with_val(prec, Constant::Pi);
-    let tiny = Float::with_val(prec, 1) >> (prec + 8);
+    // Weights down to 2^(−2p): an endpoint singularity x^(−a) (a < 1) still contributes w·f ≈ s^(1−a)
+    // where the weights alone are negligible, and MPFR floats reach such s without underflow.
+    let tiny = Float::with_val(prec, 1) >> (2 * prec + 8);
     let (start, step) = if level == 0 { (0i64, 1) } else { (1, 2) };
     let mut out = Vec::new();
     let mut k = start;
