@@ -672,8 +672,9 @@ fn eval(
     })
 }
 
-/// `a` with the free variable `v` replaced by the expression `by`.
-fn subst_var(a: &Ast, v: &str, by: &Ast) -> Ast {
+/// `a` with the free variable `v` replaced by the expression `by` (an integral or bracket in `v`
+/// binds it inside).
+pub(crate) fn subst_var(a: &Ast, v: &str, by: &Ast) -> Ast {
     let r = |x: &Ast| Box::new(subst_var(x, v, by));
     match a {
         Ast::Var(s) if s == v => by.clone(),

@@ -6,6 +6,7 @@ pub mod check;
 pub mod document;
 pub mod file;
 pub mod lower;
+pub mod random;
 pub mod rules;
 pub mod syntax;
 pub(crate) mod tokens;

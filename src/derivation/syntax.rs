@@ -1,21 +1,27 @@
-//! The math syntax of `.deriv` files: a tokenizer, a recursive-descent parser with positions, and
-//! a printer whose output parses back to the same tree.
+//! The math syntax of derivations — the plain `.deriv` spelling and LaTeX math — a
+//! recursive-descent parser with positions over the tokens of `tokens.rs`, and a printer
+//! whose output parses back to the same tree.
 //!
 //! ```text
 //! expr    := term (("+" | "-") term)*
-//! term    := unary (("*" | "/" | juxtaposition) unary)*
+//! term    := unary (("*" | "/" | juxtaposition) unary | "|_" bound "^" bound)*
 //! unary   := ("-" | "+") unary | power
-//! power   := primary ("^" unary | "²" | "³")?
-//! primary := number | name | "π" | func arg | "(" expr ")" | "√" primary
-//!          | "[" expr "]_" bound "^" bound                 bracket  [F]_{t=0}^{1}
-//!          | "∫_" bound "^" bound expr "d" var             integral ∫_0^{π/2} … dθ
-//!          | "∫_Ω" expr "dω"                               hemisphere
+//! power   := primary ("^" exponent)?              ² ³ ⁿ are "^" and a group
+//! primary := number | name | "π" | func arg | "(" expr ")" | "{" expr "}" | "√" primary
+//!          | "\frac" group group
+//!          | "[" expr "]" ("_" bound "^" bound)?   bracket [F]_{t=0}^{1}, or grouping
+//!          | "\left." expr "|_" bound "^" bound   evaluation bar
+//!          | "∫_" bound "^" bound expr "d"var       integral ∫_0^{π/2} … dθ, any variable
+//!          | "∫_" bound "^" bound "d"var term       the differential first
+//!          | "∫_Ω" expr "dω"                        hemisphere (also \iint_\Omega)
 //!          | "int(" expr "," var "," expr "," expr ")"
 //! func    := cos | sin | sqrt | exp | ln, optionally with a power: cos^n θ = (cos θ)^n
 //! ```
 //!
-//! ASCII and Unicode spellings are equal: `pi`/`π`, `theta`/`θ`, `phi`/`φ`, `int`/`∫`, `*`/`·`,
-//! `-`/`−`, `sqrt`/`√`, `omega`/`Ω`.
+//! ASCII, Unicode and LaTeX spellings are equal: `pi`/`π`/`\pi`, `theta`/`θ`/`\theta`,
+//! `int`/`∫`/`\int`, `*`/`·`/`\cdot`, `-`/`−`, `sqrt`/`√`/`\sqrt`, `omega`/`Ω`/`\Omega`.
+//! Sums and products longer than 16 operands are built balanced, so no later pass recurses on
+//! the length of a line.
 
 use std::fmt;
 

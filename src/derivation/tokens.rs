@@ -488,6 +488,13 @@ impl Lexer<'_> {
                 self.number()?;
                 continue;
             }
+            if c == 'ₙ' {
+                // Iₙ in LaTeX text (plain names take it into the word): the subscript n.
+                self.push(Tok::Sym('_'), col);
+                self.push(Tok::Ident("n".into()), col);
+                self.i += 1;
+                continue;
+            }
             if superscript(c).is_some() {
                 self.script(true)?;
                 continue;

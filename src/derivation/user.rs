@@ -18,7 +18,7 @@ use serde::Serialize;
 use super::Rule;
 use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values_with};
 use super::file::{DerivFile, Domain, Line};
-use super::lower::{Names, check_limits, eval_numeric, lower};
+use super::lower::{Names, check_limits, eval_numeric, lower, subst_var};
 use super::syntax::Ast;
 
 /// How a file is checked.
@@ -657,29 +657,5 @@ fn lower_at(
 }
 
 fn subst_n(a: &Ast, n: i64) -> Ast {
-    let r = |x: &Ast| Box::new(subst_n(x, n));
-    match a {
-        Ast::Var(v) if v == "n" => Ast::Num(Rational::from(n)),
-        Ast::Num(_) | Ast::Var(_) | Ast::Pi => a.clone(),
-        Ast::Neg(x) => Ast::Neg(r(x)),
-        Ast::Add(x, y) => Ast::Add(r(x), r(y)),
-        Ast::Sub(x, y) => Ast::Sub(r(x), r(y)),
-        Ast::Mul(x, y) => Ast::Mul(r(x), r(y)),
-        Ast::Div(x, y) => Ast::Div(r(x), r(y)),
-        Ast::Pow(x, y) => Ast::Pow(r(x), r(y)),
-        Ast::Call(f, x) => Ast::Call(*f, r(x)),
-        Ast::Int { body, var, lo, hi } => Ast::Int {
-            body: r(body),
-            var: var.clone(),
-            lo: r(lo),
-            hi: r(hi),
-        },
-        Ast::Hemisphere(x) => Ast::Hemisphere(r(x)),
-        Ast::Bracket { body, var, lo, hi } => Ast::Bracket {
-            body: r(body),
-            var: var.clone(),
-            lo: r(lo),
-            hi: r(hi),
-        },
-    }
+    subst_var(a, "n", &Ast::Num(Rational::from(n)))
 }

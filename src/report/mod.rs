@@ -330,7 +330,12 @@ pub fn check_text(r: &crate::derivation::user::FileReport, sources: &str) -> Str
                     reason.clone(),
                 )
             }
-            Verdict::Holds { against, .. } if i > 0 && Some(*against) != before => {
+            Verdict::Holds { against, .. }
+                if i > 0
+                    && Some(*against) != before
+                    && r.lines[i - 1].claim == l.claim
+                    && !r.lines[i - 1].verdict.holds() =>
+            {
                 let _ = writeln!(
                     s,
                     "{}:{}:{}: note: holds again against line {against}, the last line that held",
