@@ -269,3 +269,20 @@ fn documents_point_at_their_own_lines() {
         "{out}"
     );
 }
+
+#[test]
+fn found_by_the_fuzzer_an_html_comment_that_closes_on_its_own_dashes() {
+    // `<!--->` once sliced the text backwards (a panic); it is an unclosed comment.
+    for md in ["<!--->\n$$ E = 1 = 1 $$\n", "<!--", "<!---->$$E = 2 = 2$$"] {
+        let _ = parse_document(md.as_bytes(), Kind::Markdown, None);
+    }
+}
+
+#[test]
+fn found_by_the_fuzzer_a_huge_angle_bound_is_refused_not_cut_into_pieces() {
+    // The interval was cut at each of ~10⁹⁶ turning points (out of memory); now it is a limit.
+    let r = check(
+        "n: real\nA = ∫_0^{7777777777777777777777777777π} cos^(n+1) h cos(2h) sin h dh\n  = 1\n",
+    );
+    assert!(!r[1].1.holds(), "{:?}", r[1]);
+}

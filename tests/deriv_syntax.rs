@@ -245,3 +245,45 @@ fn hard_inputs_get_a_verdict_not_a_hang() {
     assert!(r.holds);
     assert_eq!(r.exact_range, (0, 8));
 }
+
+/// Found by the fuzzer: a chain of 16 factors whose first is itself a product prints as 18 and
+/// must read back as the same tree (long chains are balanced; the count is taken after printing).
+#[test]
+fn long_chains_print_and_parse_back_to_the_same_tree() {
+    use brdfnorm::derivation::syntax::{Dialect, parse_expr_in};
+    let latex = Dialect {
+        latex: true,
+        ..Dialect::default()
+    };
+    let src =
+        r"\frac{(n+2)(n+4)}{8\pi\left(2^{-n/2}+n\right)} \ writing the Blinn-Phong BRDF norma";
+    let a = parse_expr_in(src, &latex).unwrap();
+    assert_eq!(parse_expr(&a.to_string()).unwrap(), a);
+    // And a subscript that would not read back as one name is not joined into one.
+    let a = parse_expr_in(r"h_{\Omega \,d6ega}\ y", &latex);
+    if let Ok(a) = a {
+        assert_eq!(parse_expr(&a.to_string()).unwrap(), a);
+    }
+    for src in [
+        r"n t_{lambda}",
+        r"t_{cosinenOmega}^{ +0}^1",
+        r"E_{dx} + F_{12} + G_{BP}",
+    ] {
+        if let Ok(a) = parse_expr_in(src, &latex) {
+            assert_eq!(parse_expr(&a.to_string()).unwrap(), a, "{src}");
+        }
+    }
+    let a = parse_expr_in(r"n t_{lambda}", &latex).unwrap();
+    assert_eq!(parse_expr(&a.to_string()).unwrap(), a);
+    // `dpi` is a name, not the differential of π (which is not a variable).
+    let a = parse_expr("d dpi").unwrap();
+    assert_eq!(parse_expr(&a.to_string()).unwrap(), a);
+    for k in [15, 16, 17, 18, 40, 300] {
+        let prod = format!("(a*b)/c*{}", vec!["x"; k].join("*"));
+        let sum = format!("(a+b)-c+{}", vec!["x"; k].join(" + "));
+        for s in [prod, sum] {
+            let a = parse_expr(&s).unwrap();
+            assert_eq!(parse_expr(&a.to_string()).unwrap(), a, "{s}");
+        }
+    }
+}

@@ -343,7 +343,8 @@ fn markdown_items(
             }
         }
         if starts(text, i, "<!--") {
-            let end = (i..text.len())
+            // The comment closes after its opening: `<!--->` is not closed by its own dashes.
+            let end = (i + 4..text.len())
                 .find(|&k| starts(text, k, "-->"))
                 .unwrap_or(text.len());
             let body: String = text[i + 4..end].iter().collect();

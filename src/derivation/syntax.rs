@@ -147,8 +147,26 @@ struct Parser {
 type PResult = Result<Ast, ParseError>;
 
 /// a₁ ± a₂ ± … as a left-nested chain when short (so that printing reproduces it), balanced when
-/// long.
-fn build_sum(terms: Vec<(bool, Ast)>) -> Ast {
+/// long. The first term's own chain counts: `(a + b) + c` prints as `a + b + c`, and the tree
+/// must not change shape when read back.
+fn build_sum(mut terms: Vec<(bool, Ast)>) -> Ast {
+    // Unfold the first term's left spine into the list.
+    loop {
+        let (neg, first) = &terms[0];
+        if *neg {
+            break;
+        }
+        let (a, b, sub) = match first {
+            Ast::Add(a, b) => ((**a).clone(), (**b).clone(), false),
+            Ast::Sub(a, b) => ((**a).clone(), (**b).clone(), true),
+            _ => break,
+        };
+        if chain_len_sum(first) + terms.len() <= FLAT_CHAIN + 1 {
+            break;
+        }
+        terms[0] = (false, a);
+        terms.insert(1, (sub, b));
+    }
     if terms.len() <= FLAT_CHAIN {
         let mut it = terms.into_iter();
         let (neg0, first) = it.next().expect("a sum has a first term");
@@ -173,6 +191,28 @@ fn build_sum(terms: Vec<(bool, Ast)>) -> Ast {
     balanced(items, &|a, b| Ast::Add(Box::new(a), Box::new(b)))
 }
 
+/// The number of terms a sum prints as at its top level (its left spine).
+fn chain_len_sum(a: &Ast) -> usize {
+    let mut n = 1;
+    let mut x = a;
+    while let Ast::Add(l, _) | Ast::Sub(l, _) = x {
+        n += 1;
+        x = l;
+    }
+    n
+}
+
+/// The number of factors a product prints as at its top level (its left spine).
+fn chain_len_product(a: &Ast) -> usize {
+    let mut n = 1;
+    let mut x = a;
+    while let Ast::Mul(l, _) | Ast::Div(l, _) = x {
+        n += 1;
+        x = l;
+    }
+    n
+}
+
 fn balanced(mut items: Vec<Ast>, join: &dyn Fn(Ast, Ast) -> Ast) -> Ast {
     // Pairwise passes: depth ⌈log₂ len⌉, no recursion on the length.
     while items.len() > 1 {
@@ -191,7 +231,19 @@ fn balanced(mut items: Vec<Ast>, join: &dyn Fn(Ast, Ast) -> Ast) -> Ast {
 
 /// a₁ ·/ a₂ ·/ … likewise: a long chain is (balanced product of the numerators) / (balanced
 /// product of the denominators).
-fn build_product(factors: Vec<(bool, Ast)>) -> Ast {
+fn build_product(mut factors: Vec<(bool, Ast)>) -> Ast {
+    loop {
+        let (a, b, div) = match &factors[0].1 {
+            Ast::Mul(a, b) => ((**a).clone(), (**b).clone(), false),
+            Ast::Div(a, b) => ((**a).clone(), (**b).clone(), true),
+            _ => break,
+        };
+        if chain_len_product(&factors[0].1) + factors.len() <= FLAT_CHAIN + 1 {
+            break;
+        }
+        factors[0] = (false, a);
+        factors.insert(1, (div, b));
+    }
     if factors.len() <= FLAT_CHAIN {
         let mut it = factors.into_iter();
         let (_, mut acc) = it.next().expect("a product has a first factor");

@@ -305,7 +305,7 @@ impl Lexer<'_> {
         // A differential: d and one letter, or d and a Greek name (dtheta).
         if let Some(rest) = w.strip_prefix('d')
             && (rest.len() == 1 && rest.chars().all(is_latin)
-                || !self.latex && greek(rest).is_some())
+                || !self.latex && greek(rest).is_some_and(|g| g != "π"))
         {
             let v = greek(rest).unwrap_or(rest);
             self.push(Tok::Ident(format!("d{v}")), col);
@@ -613,7 +613,9 @@ pub(crate) fn tokenize(src: &str, latex: bool) -> Result<Vec<(Tok, usize)>, Pars
                         }
                         j += 1;
                     }
-                    if simple && !sub.is_empty() && raw.get(j).map(|x| &x.0) == Some(&Tok::Sym('}'))
+                    // `t_{lambda}` is t_λ, as the plain spelling reads it back.
+                    let sub = greek(&sub).map_or(sub.clone(), str::to_string);
+                    if simple && one_token(&sub) && raw.get(j).map(|x| &x.0) == Some(&Tok::Sym('}'))
                     {
                         out.push((Tok::Ident(format!("{name}_{sub}")), *col));
                         k = j + 1;
@@ -627,6 +629,18 @@ pub(crate) fn tokenize(src: &str, latex: bool) -> Result<Vec<(Tok, usize)>, Pars
         k += 1;
     }
     Ok(out)
+}
+
+/// Whether a subscript reads back as one token when the joined name is printed: a word, a
+/// number, or one Greek letter (`F_{BP}`, `E_{12}`, `I_{ν}`; not `x_{a b}`'s "ab" after a Greek letter).
+fn one_token(sub: &str) -> bool {
+    // Exactly what the plain tokenizer reads back as a single name (not `cosine`, which it splits
+    // into cos·ine, nor a differential).
+    matches!(
+        tokenize_inner(sub, false).as_deref(),
+        Ok([(Tok::Ident(s), _), (Tok::End, _)]) if s == sub && !is_differential(s)
+            && !FUNCTIONS.contains(&s.as_str())
+    ) || (!sub.is_empty() && sub.chars().all(|c| c.is_ascii_digit()))
 }
 
 /// Whether a name is a differential: d and a one-letter variable (`dx`, `dθ`, `dω`).

@@ -43,6 +43,9 @@ use crate::exact::QSqrt2;
 /// A number a + b√2.
 pub type Surd = QSqrt2<Rational>;
 
+/// The largest angle bound, in multiples of π.
+const MAX_TURNS: u32 = 64;
+
 fn out(msg: impl Into<String>) -> OutOfClass {
     OutOfClass(msg.into())
 }
@@ -666,6 +669,11 @@ fn reduce_angle(
     }
     // ψ = k0·v: dv = dψ/k0, ψ from k0·r0·π to k0·r1·π.
     let (p0, p1) = (Rational::from(&k0 * r0), Rational::from(&k0 * r1));
+    if p0.clone().abs() > MAX_TURNS || p1.clone().abs() > MAX_TURNS {
+        return Err(out(format!(
+            "an angle beyond ±{MAX_TURNS}π (the class cuts the interval at every turn)"
+        )));
+    }
     let scale = Closed::rational(k0.clone().recip());
     let coef = coef.mul(&scale);
     let power_factors: Vec<(Rational, Rational, Affine)> = powers
@@ -821,6 +829,15 @@ pub fn as_surd(c: &Closed) -> Option<Surd> {
 /// # Errors
 /// [`OutOfClass`] with the reason when the integral leaves the class.
 pub fn reduce(f: &Form, bounds: &Bounds) -> Result<Vec<PowerPart>, OutOfClass> {
+    if let Bounds::Angle(r0, r1) = bounds {
+        // The interval is cut where cos or sin turns: a bound is a limit on that work.
+        let big = |r: &Rational| r.clone().abs() > MAX_TURNS;
+        if big(r0) || big(r1) {
+            return Err(out(format!(
+                "an angle bound beyond ±{MAX_TURNS}π (the class cuts the interval at every turn)"
+            )));
+        }
+    }
     let mut parts = Vec::new();
     for (p, c) in f.terms() {
         match bounds {
