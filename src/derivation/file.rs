@@ -158,7 +158,6 @@ struct Chain {
     at: (usize, usize),
     pieces: Vec<Piece>,
     domain: Domain,
-    display: bool,
 }
 
 /// Splits a row at its top-level `=` signs (not those inside `{…}`, `(…)` or `[…]`, as in
@@ -355,9 +354,8 @@ pub fn parse_document(
         } else {
             first.start()
         };
-        if !matches!(head, Head::Anonymous) {
-            // The name is not an expression of the chain.
-        } else {
+        // A name is not an expression of the chain; an anonymous left side is its first.
+        if matches!(head, Head::Anonymous) {
             pieces.insert(0, first);
         }
         if let Some(p) = pieces.iter().find(|p| p.is_blank()) {
@@ -372,7 +370,6 @@ pub fn parse_document(
             at: at_pos,
             pieces,
             domain: current.clone(),
-            display: row.display,
         });
     }
     // Names first, so that `E(n)` reads as the claim E wherever it is used.
@@ -415,7 +412,6 @@ pub fn parse_document(
                 ast,
             });
         }
-        let _ = chain.display;
         match chain.head {
             Head::Named(name) => {
                 let continues = claims.iter().any(|c| c.name == name);

@@ -10,8 +10,8 @@ use rug::{Float, Rational};
 use super::syntax::{Ast, Func};
 use crate::numeric::quadrature::tanh_sinh;
 use crate::symbolic::substitution::{
-    At, Base, Bounds, Evaluated, Form, Reduced, as_pi_multiple, as_surd, cos_pi, reduce, sin_pi,
-    surd_closed,
+    At, Base, Bounds, Evaluated, Form, Reduced, as_pi_multiple, as_surd, cos_pi, pow2_exponent,
+    reduce, sin_pi, surd_closed,
 };
 use crate::symbolic::{Affine, Closed, Expr, OutOfClass};
 
@@ -320,13 +320,13 @@ fn form_of(a: &Ast, v: &str) -> Result<Form, OutOfClass> {
             let g = form_of(x, v)?;
             let mut it = g.terms();
             let (Some((p, c)), None) = (it.next(), it.next()) else {
-                return Err(out(format!("{}({x}) with a shifted argument", f_name(*f))));
+                return Err(out(format!("{}({x}) with a shifted argument", f.name())));
             };
             let k = c
                 .as_ratfunc()
                 .and_then(|r| r.as_constant())
                 .filter(|_| p.len() == 1 && p.get(&Base::var()) == Some(&Affine::constant(1)))
-                .ok_or_else(|| out(format!("{}({x}): the argument must be k·{v}", f_name(*f))))?;
+                .ok_or_else(|| out(format!("{}({x}): the argument must be k·{v}", f.name())))?;
             let (k, sign) = if k.cmp0().is_lt() {
                 ((-k), if *f == Func::Sin { -1 } else { 1 })
             } else {
@@ -342,16 +342,6 @@ fn form_of(a: &Ast, v: &str) -> Result<Form, OutOfClass> {
         }
         _ => return Err(out(format!("the integrand factor {a}"))),
     })
-}
-
-fn f_name(f: Func) -> &'static str {
-    match f {
-        Func::Cos => "cos",
-        Func::Sin => "sin",
-        Func::Sqrt => "sqrt",
-        Func::Exp => "exp",
-        Func::Ln => "ln",
-    }
 }
 
 /// The first exponent beyond the documented limits, checked on the line as written — before any
@@ -486,15 +476,7 @@ fn log2_of(c: &Closed) -> Option<Rational> {
     if it.next().is_some() || b.pi != 0 || !b.two_a.is_zero() {
         return None;
     }
-    let q = r.as_constant()?;
-    if q.cmp0().is_le() {
-        return None;
-    }
-    let (num, den) = (q.numer(), q.denom());
-    if num.count_ones() != Some(1) || den.count_ones() != Some(1) {
-        return None;
-    }
-    let k = num.significant_bits() as i64 - den.significant_bits() as i64;
+    let k = pow2_exponent(&r.as_constant()?)?;
     Some(Rational::from(k) + b.two_b.clone())
 }
 

@@ -43,7 +43,8 @@ pub enum Func {
 }
 
 impl Func {
-    fn name(self) -> &'static str {
+    /// The function's name as written.
+    pub fn name(self) -> &'static str {
         match self {
             Func::Cos => "cos",
             Func::Sin => "sin",

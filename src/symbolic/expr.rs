@@ -991,24 +991,13 @@ fn power_part_exact(p: &PowerPart, n: i64) -> Result<ExactVal, NotApplicable> {
     Ok(coef.mul(&ExactVal::from_parts(0, &value)))
 }
 
-/// 2·log₂ z when z is ±… no: when z > 0 is 2^(k/2), k.
+/// k when z > 0 is 2^(k/2).
 fn surd_half_log2(z: &Surd) -> Option<i64> {
-    let pow2 = |v: &Rational| -> Option<i64> {
-        if v.cmp0().is_le() {
-            return None;
-        }
-        let (num, den) = (v.numer(), v.denom());
-        let one_bit = |x: &rug::Integer| x.count_ones() == Some(1);
-        if one_bit(num) && one_bit(den) {
-            Some(num.significant_bits() as i64 - den.significant_bits() as i64)
-        } else {
-            None
-        }
-    };
+    use super::substitution::pow2_exponent;
     if z.b().is_zero() {
-        pow2(z.a()).map(|k| 2 * k)
+        pow2_exponent(z.a()).map(|k| 2 * k)
     } else if z.a().is_zero() {
-        pow2(z.b()).map(|k| 2 * k + 1)
+        pow2_exponent(z.b()).map(|k| 2 * k + 1)
     } else {
         None
     }

@@ -311,6 +311,12 @@ pub fn sin_pi(r: &Rational) -> Option<Surd> {
     cos_pi(&(Rational::from((1, 2)) - r.clone()))
 }
 
+/// k when v = 2^k exactly (k an integer of either sign), else none.
+pub fn pow2_exponent(v: &Rational) -> Option<i64> {
+    let (q, k) = (v.cmp0().is_gt()).then(|| split_two(v))?;
+    (q == 1).then_some(k)
+}
+
 /// v > 0 rational as q·2^k with q free of factors 2.
 fn split_two(v: &Rational) -> (Rational, i64) {
     let mut num = v.numer().clone();
