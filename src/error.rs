@@ -44,6 +44,14 @@ pub enum Error {
         #[source]
         source: crate::derivation::document::FileError,
     },
+    /// A range with real ends where the command steps through integers.
+    #[error("{what} takes an integer range A..=B (or one exponent), not {range}")]
+    RealRangeNotAllowed {
+        /// The command and flag.
+        what: &'static str,
+        /// The range as given.
+        range: String,
+    },
     /// A range where the command takes one exponent.
     #[error("{what} takes one exponent, not the range {range}")]
     RangeNotAllowed {
@@ -71,7 +79,8 @@ impl Error {
             Error::Domain(_)
             | Error::Read { .. }
             | Error::Document { .. }
-            | Error::RangeNotAllowed { .. } => true,
+            | Error::RangeNotAllowed { .. }
+            | Error::RealRangeNotAllowed { .. } => true,
         }
     }
 

@@ -3,7 +3,7 @@
 //! the maximum check, including a scan that violates the assumption.
 
 use brdfnorm::albedo::maximum::{assess, verdict};
-use brdfnorm::albedo::{both, phong, primary, radians, secondary, table};
+use brdfnorm::albedo::{Route, both, phong, primary, radians, secondary, table};
 use brdfnorm::lobe::Lobe;
 use brdfnorm::lobe::float::energy_approx;
 use rug::float::Constant;
@@ -42,7 +42,7 @@ fn phong_closed_form_agrees_with_quadrature_at_oblique_light() {
         for n in [0u32, 1, 2, 5, 10, 37] {
             for deg in [10.0, 45.0, 80.0, 89.0] {
                 let a = radians(deg, P);
-                let closed = phong::closed(lobe, n, &a);
+                let closed = phong::closed(lobe, n, &a, P);
                 let (quad, err) = phong::r_frame(lobe, &Float::with_val(P, n), &a).unwrap();
                 assert!(rel(&closed, &quad) < 1e-33, "{lobe} n = {n} α = {deg}°");
                 assert!(err.to_f64() < 1e-30);
@@ -52,7 +52,7 @@ fn phong_closed_form_agrees_with_quadrature_at_oblique_light() {
     // Phong n = 0: the lune's area 2(π − α).
     let a = radians(30.0, P);
     let expect = (Float::with_val(P, Constant::Pi) - &a) * 2u32;
-    assert!(rel(&phong::closed(Lobe::Phong, 0, &a), &expect) < 1e-36);
+    assert!(rel(&phong::closed(Lobe::Phong, 0, &a, P), &expect) < 1e-36);
 }
 
 #[test]
@@ -86,6 +86,7 @@ fn lambert_is_flat_and_sharp_lobes_lose_energy_towards_grazing() {
         &Rational::from(0),
         &[0.0, 30.0, 60.0, 89.0],
         15,
+        Route::CrossCheck,
     )
     .unwrap();
     for r in &rows {
@@ -93,7 +94,14 @@ fn lambert_is_flat_and_sharp_lobes_lose_energy_towards_grazing() {
         assert_eq!(r.energy, "3.14159265358979");
     }
     for lobe in Lobe::ALL {
-        let r = table(lobe, &Rational::from(64), &[0.0, 40.0, 80.0], 10).unwrap();
+        let r = table(
+            lobe,
+            &Rational::from(64),
+            &[0.0, 40.0, 80.0],
+            10,
+            Route::Default,
+        )
+        .unwrap();
         let v: Vec<f64> = r.iter().map(|x| x.albedo.parse().unwrap()).collect();
         // (Phong at 40° keeps all but ≈ sin⁶⁵ 40° ≈ 3·10⁻¹³ of its energy: 1 to 10 digits.)
         assert!(v[0] == 1.0 && v[1] <= v[0] && v[2] < v[1], "{lobe}: {v:?}");
@@ -105,16 +113,34 @@ fn lambert_is_flat_and_sharp_lobes_lose_energy_towards_grazing() {
 
 #[test]
 fn bad_requests_are_refused() {
-    assert!(table(Lobe::Phong, &Rational::from(3), &[90.0], 10).is_err());
-    assert!(table(Lobe::Phong, &Rational::from(3), &[10.0], 0).is_err());
-    assert!(table(Lobe::Phong, &Rational::from(3), &[10.0], 1_000_000_000).is_err());
-    assert!(table(Lobe::Phong, &Rational::from(-3), &[10.0], 10).is_err());
+    assert!(table(Lobe::Phong, &Rational::from(3), &[90.0], 10, Route::Default).is_err());
+    assert!(table(Lobe::Phong, &Rational::from(3), &[10.0], 0, Route::Default).is_err());
+    assert!(
+        table(
+            Lobe::Phong,
+            &Rational::from(3),
+            &[10.0],
+            1_000_000_000,
+            Route::Default
+        )
+        .is_err()
+    );
+    assert!(
+        table(
+            Lobe::Phong,
+            &Rational::from(-3),
+            &[10.0],
+            10,
+            Route::Default
+        )
+        .is_err()
+    );
 }
 
 #[test]
 fn the_maximum_holds_for_small_n_and_a_bump_is_caught() {
     for lobe in Lobe::ALL {
-        for n in [0u32, 1, 4] {
+        for n in [0.0, 1.0, 4.0, 2.5] {
             let v = verdict(lobe, n).unwrap();
             assert!(v.holds, "{lobe} n = {n}: {v:?}");
             assert!(v.max_ratio <= 1.0 + 1e-12);
@@ -179,6 +205,26 @@ fn the_command_line_tables_checks_and_refuses() {
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v.as_array().unwrap().len(), 4);
+    // A real range, stepped exactly: 0.5, 0.75, …, 2 is 7 exponents.
+    let out = run(&[
+        "albedo",
+        "phong-brdf",
+        "--check-max",
+        "--n",
+        "0.5..=2",
+        "--step",
+        "0.25",
+        "--json",
+    ]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let ns: Vec<f64> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["n"].as_f64().unwrap())
+        .collect();
+    assert_eq!(ns, [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]);
     let out = run(&["albedo", "--n", "3"]);
     assert_eq!(out.status.code(), Some(2));
     let out = run(&["albedo", "phong", "--n", "3", "--angles", "95"]);

@@ -121,7 +121,23 @@ fn bad_input_is_one_line_and_exit_2() {
         ),
         (
             &["albedo", "--check-max", "--n", "-1..=3"],
-            "the maximum check takes integer exponents in 0..=4096",
+            "the maximum check takes exponents from 0 to 4096",
+        ),
+        (
+            &["albedo", "--check-max", "--n", "0.5..=3", "--step", "0"],
+            "not 1/2..=3 step 0",
+        ),
+        (
+            &["albedo", "phong", "--n", "3", "--step", "0.5"],
+            "the following required arguments were not provided",
+        ),
+        (
+            &["approx", "phong", "--n", "0.5..=3"],
+            "approx --n takes an integer range A..=B (or one exponent), not 0.5..=3",
+        ),
+        (
+            &["albedo", "phong-brdf", "--n", "-1.5", "--angles", "10"],
+            "E(α) of phong-brdf is infinite for α > 0 at n = -1.5",
         ),
         (
             &[

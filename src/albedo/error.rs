@@ -13,12 +13,28 @@ pub enum Error {
     #[error("light angle {0}° is outside [0°, 90°)")]
     AngleOutOfRange(f64),
     /// An exponent range the maximum check does not take (bad input).
-    #[error("the maximum check takes integer exponents in 0..=4096, not {start}..={end}")]
+    #[error(
+        "the maximum check takes exponents from 0 to 4096, a positive step and at most 100000 of them, not {start}..={end} step {step}"
+    )]
     CheckMaxRange {
         /// The first exponent, as given.
-        start: i64,
+        start: String,
         /// The last exponent, as given.
-        end: i64,
+        end: String,
+        /// The step, as given.
+        step: String,
+    },
+    /// An exponent at which E(α) is infinite off the normal although E(0) is finite (bad input):
+    /// the BRDF Phong lobe (R·V)₊ⁿ(N·V) for −2 < n ≤ −1, whose zⁿ is not integrable across the
+    /// arc R·V = 0 once that arc rises above the horizon.
+    #[error(
+        "E(α) of {lobe} is infinite for α > 0 at n = {n}: (R·V)^n is not integrable across R·V = 0 for n ≤ −1"
+    )]
+    ObliqueDiverges {
+        /// The lobe.
+        lobe: crate::lobe::Lobe,
+        /// The exponent, as given.
+        n: String,
     },
     /// One of the quadratures did not converge (an internal failure).
     #[error("the {part} quadrature did not converge")]
@@ -55,7 +71,8 @@ impl Error {
             Error::DigitsOutOfRange(_)
             | Error::NotAnAngle(_)
             | Error::AngleOutOfRange(_)
-            | Error::CheckMaxRange { .. } => true,
+            | Error::CheckMaxRange { .. }
+            | Error::ObliqueDiverges { .. } => true,
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Is the reflected energy largest with the light along the normal? For each lobe and integer n,
+//! Is the reflected energy largest with the light along the normal? For each lobe and exponent n,
 //! decide whether E(α) ≤ E(0) for all α ∈ [0°, 90°).
 //!
 //! Evidence, per n: a scan of E(α)/E(0) at every 0.5° (computation (a) at 64 bits), a
@@ -10,11 +10,11 @@
 //! the lobe.
 
 use rayon::prelude::*;
-use rug::Float;
+use rug::{Float, Rational};
 use serde::Serialize;
 
 use super::{Error, Result};
-use super::{both, primary, radians, ratio_fast};
+use super::{both, energy_scan, primary, radians, ratio_fast};
 use crate::lobe::Lobe;
 use crate::numeric::round_to_digits;
 
@@ -22,21 +22,42 @@ use crate::numeric::round_to_digits;
 /// to well within its width up to here.
 pub const MAX_N: i64 = 4096;
 
-/// The exponents a..=b as the check takes them: non-negative integers up to [`MAX_N`].
+/// The most exponents one check takes.
+pub const MAX_POINTS: usize = 100_000;
+
+/// The exponents start, start + step, … ≤ end as the check takes them, stepped exactly: real
+/// exponents from 0 to [`MAX_N`], at most [`MAX_POINTS`] of them.
 ///
 /// # Errors
-/// [`super::Error::CheckMaxRange`].
+/// [`super::Error::CheckMaxRange`] naming the range.
 ///
 /// ```
-/// use brdfnorm::albedo::maximum::check_range;
-/// assert_eq!(check_range(0, 256).unwrap(), (0, 256));
-/// assert!(check_range(-1, 3).is_err() && check_range(0, 5000).is_err());
+/// use brdfnorm::albedo::maximum::exponents;
+/// use rug::Rational;
+/// let r = |a: i64, b: i64| Rational::from((a, b));
+/// assert_eq!(exponents(&r(0, 1), &r(256, 1), &r(1, 1)).unwrap().len(), 257);
+/// assert_eq!(exponents(&r(1, 2), &r(2, 1), &r(1, 4)).unwrap(), [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]);
+/// assert!(exponents(&r(-1, 1), &r(3, 1), &r(1, 1)).is_err());
+/// assert!(exponents(&r(0, 1), &r(5000, 1), &r(1, 1)).is_err());
+/// assert!(exponents(&r(0, 1), &r(1, 1), &r(0, 1)).is_err());
 /// ```
-pub fn check_range(a: i64, b: i64) -> Result<(u32, u32)> {
-    if a < 0 || b > MAX_N || a > b {
-        return Err(super::Error::CheckMaxRange { start: a, end: b });
+pub fn exponents(start: &Rational, end: &Rational, step: &Rational) -> Result<Vec<f64>> {
+    let bad = || super::Error::CheckMaxRange {
+        start: start.to_string(),
+        end: end.to_string(),
+        step: step.to_string(),
+    };
+    if *start < 0 || *end > MAX_N || start > end || *step <= 0 {
+        return Err(bad());
     }
-    Ok((a as u32, b as u32))
+    let count = (Rational::from(end - start) / step).floor();
+    if count >= MAX_POINTS as i64 {
+        return Err(bad());
+    }
+    let count = count.numer().to_i64().ok_or_else(bad)?;
+    Ok((0..=count)
+        .map(|k| Rational::from(start + Rational::from(step * k)).to_f64())
+        .collect())
 }
 
 /// Scan step, degrees.
@@ -48,7 +69,7 @@ pub struct Verdict {
     /// The lobe.
     pub lobe: Lobe,
     /// The exponent.
-    pub n: u32,
+    pub n: f64,
     /// Whether E(α) ≤ E(0) on the whole scan (and the refinements).
     pub holds: bool,
     /// Whether E is constant in α (n = 0 of the Blinn–Phong lobes: the Lambert case).
@@ -65,10 +86,16 @@ pub struct Verdict {
     pub true_factor: Option<String>,
 }
 
-fn curvature(lobe: Lobe, n: u32) -> Result<f64> {
-    let p = 256;
+fn curvature(lobe: Lobe, n: f64) -> Result<f64> {
+    // Phong's E″(0) is 0 for n ≥ 2 (E loses only O(α^(n+1))), which 2^(−24) at 256 bits shows
+    // as below 10⁻⁴⁰; the Blinn–Phong lobes' E″(0) is of order E(0), which 2^(−16) at 96 bits
+    // resolves to 2^(−32) at a tenth of the cost of their quadrature at 256 bits.
+    let (p, step) = match lobe {
+        Lobe::Phong | Lobe::PhongBrdf => (256, 24u32),
+        _ => (96, 16u32),
+    };
     let nf = Float::with_val(p, n);
-    let h = Float::with_val(p, 1) >> 24u32;
+    let h = Float::with_val(p, 1) >> step;
     let (e0, _) = primary(lobe, &nf, &Float::with_val(p, 0))?;
     let (eh, _) = primary(lobe, &nf, &h)?;
     // E even: E(h) = E(0) + E″(0)h²/2 + O(h⁴).
@@ -78,10 +105,10 @@ fn curvature(lobe: Lobe, n: u32) -> Result<f64> {
 
 /// Golden-section maximum of the ratio on [lo, hi] degrees (64 bits, 60 steps: 10⁻¹² of the
 /// bracket).
-fn refine(lobe: Lobe, n: u32, lo: f64, hi: f64) -> Result<(f64, f64)> {
+fn refine(lobe: Lobe, n: f64, lo: f64, hi: f64) -> Result<(f64, f64)> {
     let g = (5f64.sqrt() - 1.0) / 2.0;
     let (mut a, mut b) = (lo, hi);
-    let f = |x: f64| ratio_fast(lobe, f64::from(n), x);
+    let f = |x: f64| ratio_fast(lobe, n, x);
     let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
     let (mut f1, mut f2) = (f(x1)?, f(x2)?);
     for _ in 0..60 {
@@ -129,7 +156,7 @@ pub fn assess(
     curvature: f64,
     refine: &dyn Fn(f64, f64) -> Result<(f64, f64)>,
 ) -> Result<Assessment> {
-    let flat = ratios.iter().all(|r| (r - 1.0).abs() < 1e-15);
+    let flat = ratios.iter().all(|r| (r - 1.0).abs() < 1e-12);
     let (mut max_ratio, mut max_at) = (f64::NEG_INFINITY, 0.0);
     for (i, (&a, &r)) in angles.iter().zip(ratios).enumerate().skip(1) {
         // A plateau at the 64-bit resolution is not a peak.
@@ -158,17 +185,15 @@ pub fn assess(
 ///
 /// # Errors
 /// A quadrature that does not converge.
-pub fn verdict(lobe: Lobe, n: u32) -> Result<Verdict> {
+pub fn verdict(lobe: Lobe, n: f64) -> Result<Verdict> {
     let steps = (90.0 / STEP_DEG) as usize; // α = 0, 0.5, …, 89.5
     let angles: Vec<f64> = (0..steps).map(|i| i as f64 * STEP_DEG).collect();
-    let p = 64;
-    let nf = Float::with_val(p, n);
-    let e0 = primary(lobe, &nf, &Float::with_val(p, 0))?.0;
+    let e0 = energy_scan(lobe, n, 0.0)?;
     let ratios: Vec<f64> = angles
         .iter()
-        .map(|&a| Ok((primary(lobe, &nf, &radians(a, p))?.0 / &e0).to_f64()))
+        .map(|&a| Ok(energy_scan(lobe, n, a)? / e0))
         .collect::<Result<_>>()?;
-    let flat = ratios.iter().all(|r| (r - 1.0).abs() < 1e-15);
+    let flat = ratios.iter().all(|r| (r - 1.0).abs() < 1e-12);
     let curvature = if flat { 0.0 } else { curvature(lobe, n)? };
     let a = assess(&angles, &ratios, curvature, &|lo, hi| {
         refine(lobe, n, lo, hi)
@@ -177,7 +202,7 @@ pub fn verdict(lobe: Lobe, n: u32) -> Result<Verdict> {
     let (counterexample, true_factor) = if holds {
         (None, None)
     } else {
-        let nn = f64::from(n);
+        let nn = n;
         let ratio = round_to_digits::<Error>(30, 8, |p| {
             let nf = Float::with_val(p, nn);
             let a = both(lobe, &nf, &radians(max_at, p))?;
@@ -202,14 +227,15 @@ pub fn verdict(lobe: Lobe, n: u32) -> Result<Verdict> {
     })
 }
 
-/// Verdicts for every lobe and n in [a, b], in parallel; `progress` once per verdict.
+/// Verdicts for every lobe and exponent of `ns` (see [`exponents`]), in parallel; `progress`
+/// once per verdict.
 ///
 /// # Errors
 /// As [`verdict`].
-pub fn check(lobes: &[Lobe], a: u32, b: u32, progress: &(dyn Fn() + Sync)) -> Result<Vec<Verdict>> {
-    let jobs: Vec<(Lobe, u32)> = lobes
+pub fn check(lobes: &[Lobe], ns: &[f64], progress: &(dyn Fn() + Sync)) -> Result<Vec<Verdict>> {
+    let jobs: Vec<(Lobe, f64)> = lobes
         .iter()
-        .flat_map(|&l| (a..=b).map(move |n| (l, n)))
+        .flat_map(|&l| ns.iter().map(move |&n| (l, n)))
         .collect();
     jobs.par_iter()
         .map(|&(l, n)| {

@@ -18,6 +18,7 @@
 
 pub mod blinn;
 mod error;
+mod incomplete_beta;
 mod integrals;
 pub mod maximum;
 pub mod phong;
@@ -41,29 +42,41 @@ pub const CHART_EXPONENTS: [f64; 5] = [1.0, 4.0, 16.0, 64.0, 256.0];
 /// The light angles the command uses when none are given, degrees.
 pub const DEFAULT_ANGLES: [f64; 10] = [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 89.0];
 
-/// E(α) by computation (a) at `prec` bits (α in radians, 0 ≤ α < π/2), with its own error claim.
+/// E(α) by computation (a), the default route, at `n`'s precision (α in radians, 0 ≤ α < π/2;
+/// it may carry more bits than n, so that sin α and cos α are within an ulp), with its error
+/// claim: the recurrence of [`phong::closed`] for integer n ≥ 0 of the Phong lobes, Mallett and
+/// Yuksel's closed form [`phong::mallett_yuksel`] for other real n, the half-vector integral
+/// [`blinn::h_frame`] for the Blinn–Phong lobes.
 ///
 /// # Errors
-/// A Phong exponent outside the lobe's domain, or a quadrature that does not converge.
+/// `phong-brdf` at n ≤ −1 off the normal ([`Error::ObliqueDiverges`]), or a value that is not
+/// finite.
 pub fn primary(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
     match lobe {
         Lobe::Phong | Lobe::PhongBrdf => match integer(n) {
-            Some(k) => Ok((phong::closed(lobe, k, alpha), Float::with_val(n.prec(), 0))),
-            None => phong::r_frame(lobe, n, alpha),
+            Some(k) => {
+                let e = phong::closed(lobe, k, alpha, n.prec());
+                let err = phong::closed_error(k, &e, n.prec());
+                Ok((e, err))
+            }
+            None => phong::mallett_yuksel(lobe, n, alpha),
         },
         _ => blinn::h_frame(lobe, n, alpha),
     }
 }
 
-/// E(α) by computation (b), independent of (a).
+/// E(α) by computation (b), which shares no formula with (a): Mallett and Yuksel's closed form
+/// for integer n of the Phong lobes, the integral in R's frame ([`phong::r_frame`]) for other n,
+/// the double integral over V ([`blinn::v_frame`]) for the Blinn–Phong lobes. Slow (the last
+/// two are nested or high-precision tanh–sinh): it runs under `--cross-check` and in the tests.
 ///
 /// # Errors
-/// As [`primary`].
+/// As [`primary`], or a quadrature that does not converge.
 pub fn secondary(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
     match lobe {
         Lobe::Phong | Lobe::PhongBrdf => match integer(n) {
-            Some(_) => phong::r_frame(lobe, n, alpha),
-            None => blinn::v_frame(lobe, n, alpha),
+            Some(_) => phong::mallett_yuksel(lobe, n, alpha),
+            None => phong::r_frame(lobe, n, alpha),
         },
         _ => blinn::v_frame(lobe, n, alpha),
     }
@@ -77,20 +90,46 @@ fn integer(n: &Float) -> Option<u32> {
     }
 }
 
-/// E(α) with a bound from two independent computations at `prec` bits: the value of (a) and
-/// k = (|a − b| + claims)/(|a|·2^(−prec)) ulps.
+/// A value and its error claim as an [`Approx`] at `prec` bits: k = claim/(|value|·2^(−prec))
+/// ulps, at least 4.
+fn as_approx(value: Float, claim: &Float, prec: u32) -> Approx {
+    let k = if value.is_zero() {
+        f64::INFINITY
+    } else {
+        (Float::with_val(prec, claim / &value).abs() << prec).to_f64()
+    };
+    Approx::new(value, k.max(4.0))
+}
+
+/// E(α) by the default route as an [`Approx`]: [`primary`]'s value and claim.
 ///
 /// # Errors
 /// As [`primary`].
+pub fn single(lobe: Lobe, n: &Float, alpha: &Float) -> Result<Approx> {
+    let (a, ea) = primary(lobe, n, alpha)?;
+    Ok(as_approx(a, &ea, n.prec()))
+}
+
+/// E(α) with a bound from two independent computations at `n`'s precision: the value of (a) and
+/// k = (|a − b| + claims)/(|a|·2^(−prec)) ulps.
+///
+/// # Errors
+/// As [`secondary`].
 pub fn both(lobe: Lobe, n: &Float, alpha: &Float) -> Result<Approx> {
     let prec = n.prec();
     let (a, ea) = primary(lobe, n, alpha)?;
     let (b, eb) = secondary(lobe, n, alpha)?;
     let diff = Float::with_val(prec, &a - &b).abs() + ea + eb;
-    let k = (Float::with_val(prec, &diff / &a).abs() << prec)
-        .to_f64()
-        .max(4.0);
-    Ok(Approx::new(a, k))
+    Ok(as_approx(a, &diff, prec))
+}
+
+/// How [`table`] computes each value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Route {
+    /// The default route alone ([`single`]).
+    Default,
+    /// Both computations, their disagreement counted in the bound ([`both`]).
+    CrossCheck,
 }
 
 /// One row of the albedo table.
@@ -103,65 +142,112 @@ pub struct Row {
     /// F(n)·E(α) = E(α)/E(0) (F = 1/E(0) exactly): the albedo of the normalized lobe,
     /// correctly rounded.
     pub albedo: String,
-    /// log₁₀ of the relative gap between the two computations at the final precision.
-    pub agreement_digits: f64,
+    /// With [`Route::CrossCheck`]: log₁₀ of the relative gap between the two computations at the
+    /// final precision.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub agreement_digits: Option<f64>,
 }
 
-/// E(α), E(α)/E(0) to `digits` correctly rounded digits for each angle.
+/// Extra bits of α over the working precision: sin α and cos α then round once, and the
+/// rounding of α itself (amplified by up to tan α·(n+2) in E) is out of the way.
+const ALPHA_GUARD: u32 = 64;
+
+/// E(α), E(α)/E(0) to `digits` correctly rounded digits for each angle, by `route`. The Ziv loop
+/// raises the working precision until the claim decides every digit; a quadrature that has not
+/// converged only widens the claim, so every valid input ends in digits or in the loop's
+/// precision limit (an internal failure, exit 1).
 ///
 /// # Errors
-/// Angles outside [0°, 90°), n outside the lobe's domain, or digits beyond what the two
-/// computations can certify (1 ≤ D ≤ 60).
-pub fn table(lobe: Lobe, n: &rug::Rational, angles: &[f64], digits: u64) -> Result<Vec<Row>> {
+/// Angles outside [0°, 90°), n outside the lobe's domain (or `phong-brdf` at n ≤ −1 off the
+/// normal, where E(α) = ∞), or digits outside 1 ≤ D ≤ 60.
+///
+/// ```
+/// use brdfnorm::albedo::{Route, table};
+/// use brdfnorm::lobe::Lobe;
+/// use rug::Rational;
+/// // Phong n = 0 is the lune's area 2(π − α): 2π·(2/3) at α = 60°, and 2/3 of E(0).
+/// let rows = table(Lobe::Phong, &Rational::from(0), &[60.0], 12, Route::Default).unwrap();
+/// assert_eq!((rows[0].energy.as_str(), rows[0].albedo.as_str()), ("4.18879020479", "0.666666666667"));
+/// ```
+pub fn table(
+    lobe: Lobe,
+    n: &rug::Rational,
+    angles: &[f64],
+    digits: u64,
+    route: Route,
+) -> Result<Vec<Row>> {
     if !(1..=60).contains(&digits) {
         return Err(Error::DigitsOutOfRange(digits));
     }
     lobe.check_domain(n)?;
+    let value = |nf: &Float, alpha: &Float| match route {
+        Route::Default => single(lobe, nf, alpha),
+        Route::CrossCheck => both(lobe, nf, alpha),
+    };
     let mut rows = Vec::new();
     for &deg in angles {
         if !(0.0..90.0).contains(&deg) {
             return Err(Error::AngleOutOfRange(deg));
         }
-        let mut agreement = 0.0;
+        let mut agreement = None;
         let e = round_to_digits::<Error>(digits, 8, |p| {
             let nf = Float::with_val(p, n);
-            let a = both(lobe, &nf, &radians(deg, p))?;
-            agreement = (a.ulps().max(1.0).log2() - f64::from(p)) * std::f64::consts::LOG10_2;
+            let a = value(&nf, &radians(deg, p + ALPHA_GUARD))?;
+            if route == Route::CrossCheck {
+                let gap = (a.ulps().max(1.0).log2() - f64::from(p)) * std::f64::consts::LOG10_2;
+                agreement = Some(-gap);
+            }
             Ok(a)
         })?;
         let r = round_to_digits::<Error>(digits, 8, |p| {
             let nf = Float::with_val(p, n);
-            let a = both(lobe, &nf, &radians(deg, p))?;
-            let e0 = both(lobe, &nf, &Float::with_val(p, 0))?;
+            let a = value(&nf, &radians(deg, p + ALPHA_GUARD))?;
+            // E(0) is closed form on every route.
+            let e0 = single(lobe, &nf, &Float::with_val(p, 0))?;
             Ok(a.div(&e0))
         })?;
         rows.push(Row {
             alpha_deg: deg,
             energy: e.to_string(),
             albedo: r.to_string(),
-            agreement_digits: -agreement,
+            agreement_digits: agreement,
         });
     }
     Ok(rows)
 }
 
-/// E(α)/E(0) by computation (a) alone at 64 bits, for charts and scans.
+/// E(α) for scans and charts, α in degrees: the default route at 64 bits for the Phong lobes
+/// (microseconds), [`blinn::h_frame_f64`] for the Blinn–Phong lobes. Resolves 10⁻¹², and is
+/// never the source of a printed digit.
+///
+/// # Errors
+/// As [`primary`].
+pub fn energy_scan(lobe: Lobe, n: f64, deg: f64) -> Result<f64> {
+    match lobe {
+        Lobe::Phong | Lobe::PhongBrdf => {
+            let p = 64;
+            let nf = Float::with_val(p, n);
+            Ok(primary(lobe, &nf, &radians(deg, p + ALPHA_GUARD))?
+                .0
+                .to_f64())
+        }
+        _ => Ok(blinn::h_frame_f64(lobe, n, deg.to_radians())),
+    }
+}
+
+/// E(α)/E(0) by [`energy_scan`], for charts and scans.
 ///
 /// # Errors
 /// As [`primary`].
 pub fn ratio_fast(lobe: Lobe, n: f64, deg: f64) -> Result<f64> {
-    let p = 64;
-    let nf = Float::with_val(p, n);
-    let (e, _) = primary(lobe, &nf, &radians(deg, p))?;
-    let (e0, _) = primary(lobe, &nf, &Float::with_val(p, 0))?;
-    Ok((e / e0).to_f64())
+    Ok(energy_scan(lobe, n, deg)? / energy_scan(lobe, n, 0.0)?)
 }
 
 /// One albedo curve: the exponent n and the points (α in degrees, E(α)/E(0)).
 pub type Curve = (f64, Vec<(f64, f64)>);
 
 /// E(α)/E(0) against α for each exponent of `ns`, at α = 0, `step_deg`, 2·`step_deg`, … below
-/// 90°, by computation (a) at 64 bits ([`ratio_fast`]): the curves of the albedo charts.
+/// 90°, by [`energy_scan`]: the curves of the albedo charts.
 ///
 /// # Errors
 /// As [`primary`].
@@ -178,17 +264,14 @@ pub type Curve = (f64, Vec<(f64, f64)>);
 pub fn curves(lobe: Lobe, ns: &[f64], step_deg: f64) -> Result<Vec<Curve>> {
     use rayon::prelude::*;
     let count = (90.0 / step_deg).ceil() as u32;
-    let p = 64;
     ns.par_iter()
         .map(|&k| {
             // E(0) once per curve, not once per point.
-            let nf = Float::with_val(p, k);
-            let (e0, _) = primary(lobe, &nf, &Float::with_val(p, 0))?;
+            let e0 = energy_scan(lobe, k, 0.0)?;
             let pts = (0..count)
                 .map(|i| {
                     let a = f64::from(i) * step_deg;
-                    let (e, _) = primary(lobe, &nf, &radians(a, p))?;
-                    Ok((a, (e / &e0).to_f64()))
+                    Ok((a, energy_scan(lobe, k, a)? / e0))
                 })
                 .collect::<Result<Vec<_>>>()?;
             Ok((k, pts))

@@ -39,9 +39,12 @@ fn wallis(k: u32, prec: u32) -> Vec<Float> {
     h
 }
 
-/// E(α) in closed form for integer n ≥ 0, at α's precision.
-pub fn closed(lobe: Lobe, n: u32, alpha: &Float) -> Float {
-    let p = alpha.prec();
+/// E(α) in closed form for integer n ≥ 0, at `prec` bits (α may carry more, so that sin α and
+/// cos α are each within an ulp). Every term is positive and each step of the recurrence rounds
+/// a few times, so the relative error stays below (8(n+2) + 32) ulps — the claim of
+/// [`closed_error`].
+pub fn closed(lobe: Lobe, n: u32, alpha: &Float, prec: u32) -> Float {
+    let p = prec;
     let (s, c) = (
         Float::with_val(p, alpha.sin_ref()),
         Float::with_val(p, alpha.cos_ref()),
@@ -67,6 +70,11 @@ pub fn closed(lobe: Lobe, n: u32, alpha: &Float) -> Float {
         }
         _ => tau[n as usize].clone(),
     }
+}
+
+/// The error claim of [`closed`] for its value `e` at `prec` bits: (8(n+2) + 32) ulps.
+pub fn closed_error(n: u32, e: &Float, prec: u32) -> Float {
+    (Float::with_val(prec, e.abs_ref()) * (8 * (n + 2) + 32)) >> prec
 }
 
 /// E(α) in the frame of R for any n in the domain (computation (b) for integer n), with the
@@ -111,4 +119,106 @@ pub fn r_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
     let total = Float::with_val(p, &full + &q.value);
     let q = super::integrals::accept(q, &total, "Phong R-frame")?;
     Ok((total, q.error))
+}
+
+/// E(α) for any real n of the lobe's domain by Mallett and Yuksel's closed forms
+/// ("Constant-Time Energy-Normalization for the Phong Specular BRDFs", The Visual Computer 2020;
+/// docs/math.md, § Directional energy), with h = n/2, s = sin α, c = cos α and the incomplete
+/// beta function of [`super::incomplete_beta`]:
+///
+/// - `phong`: E = [2π − √π·Γ(h+1)/Γ(h+½)·B(s²; h+½, ½)]/(n+1);
+/// - `phong-brdf`: E = [2πc + √π·Γ(h+½)/Γ(h+1)·(sⁿ − c·h·B(s²; h, ½))]/(n+2).
+///
+/// Above s² = ½ the reflection B(x; a, ½) = B(a, ½) − B(1−x; ½, a) turns both into sums of
+/// positive terms — E = [π + √π·Γ(h+1)/Γ(h+½)·B(c²; ½, h+½)]/(n+1) and
+/// E = [πc + √π·Γ(h+½)/Γ(h+1)·(sⁿ + c·h·B(c²; ½, h))]/(n+2) — because √π·Γ(a)/Γ(a+½)·B(a, ½)
+/// is exactly π. Works at `n`'s precision (α may carry more). Returns the value and a bound on
+/// its error: the series' tail and rounding bounds carried through, plus 4|n| + 16 ulps of every
+/// term that joins a sum (sⁿ and x^a with s and x = s² each within an ulp move by |n| ulps).
+///
+/// # Errors
+/// [`super::Error::ObliqueDiverges`] for `phong-brdf` at α > 0 and n ≤ −1, where E(α) = ∞.
+///
+/// ```
+/// use brdfnorm::albedo::phong::{closed, mallett_yuksel};
+/// use brdfnorm::lobe::Lobe;
+/// use rug::Float;
+/// // At integer n it agrees with the recurrence of `closed`, an independent route.
+/// let (p, a) = (128, Float::with_val(128, 0.7));
+/// for lobe in [Lobe::Phong, Lobe::PhongBrdf] {
+///     let (e, err) = mallett_yuksel(lobe, &Float::with_val(p, 7), &a).unwrap();
+///     let r = closed(lobe, 7, &a, p);
+///     assert!(err < 1e-34 && Float::with_val(p, &e - &r).abs() <= err * 2u32);
+/// }
+/// ```
+pub fn mallett_yuksel(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
+    use super::incomplete_beta::{a_times_beta, beta_half_first};
+    let p = n.prec();
+    let brdf = lobe == Lobe::PhongBrdf;
+    let pi = Float::with_val(p, Constant::Pi);
+    let denom = Float::with_val(p, n + if brdf { 2u32 } else { 1u32 });
+    let weight = Float::with_val(p, n.abs_ref()) * 4u32 + 16u32;
+    let ulps = |v: &Float| (Float::with_val(p, v.abs_ref()) * &weight) >> p;
+    if alpha.is_zero() {
+        let e = Float::with_val(p, &pi * 2u32) / &denom;
+        let err = ulps(&e);
+        return Ok((e, err));
+    }
+    if brdf && *n <= -1 {
+        return Err(super::Error::ObliqueDiverges {
+            lobe,
+            n: n.to_f64().to_string(),
+        });
+    }
+    let (s, c) = (
+        Float::with_val(p, alpha.sin_ref()),
+        Float::with_val(p, alpha.cos_ref()),
+    );
+    let x = Float::with_val(p, &s * &s);
+    let y = Float::with_val(p, &c * &c);
+    let h = Float::with_val(p, n / 2u32);
+    let half = Float::with_val(p, &h + 0.5);
+    let h1 = Float::with_val(p, &h + 1u32);
+    // √π·Γ(h+1)/Γ(h+½) (phong) or its inverse times √π (BRDF), each Γ within an ulp.
+    let sqrt_pi = Float::with_val(p, pi.sqrt_ref());
+    let ratio = Float::with_val(p, h1.gamma_ref()) / Float::with_val(p, half.gamma_ref());
+    let (value, err) = if !brdf {
+        let g = Float::with_val(p, &sqrt_pi * &ratio);
+        if x <= 0.5 {
+            let b = a_times_beta(&x, &half);
+            let term = Float::with_val(p, &g * &b.value) / &half;
+            let err = Float::with_val(p, &g * &b.error) / &half + ulps(&term) + ulps(&pi);
+            (Float::with_val(p, &pi * 2u32) - term, err)
+        } else {
+            let b = beta_half_first(&y, &half);
+            let term = Float::with_val(p, &g * &b.value);
+            let err = Float::with_val(p, &g * &b.error) + ulps(&term) + ulps(&pi);
+            (Float::with_val(p, &pi + &term), err)
+        }
+    } else {
+        let g = Float::with_val(p, &sqrt_pi / &ratio);
+        let sn = Float::with_val(p, s.pow(n));
+        let (inner, inner_err) = if x <= 0.5 {
+            let b = a_times_beta(&x, &h);
+            let cb = Float::with_val(p, &c * &b.value);
+            let err = Float::with_val(p, &c * &b.error) + ulps(&cb) + ulps(&sn);
+            (Float::with_val(p, &sn - &cb), err)
+        } else {
+            let b = beta_half_first(&y, &h);
+            let chb = Float::with_val(p, &c * &h) * &b.value;
+            let err = Float::with_val(p, &c * &h).abs() * &b.error + ulps(&chb) + ulps(&sn);
+            (Float::with_val(p, &sn + &chb), err)
+        };
+        let head = if x <= 0.5 {
+            Float::with_val(p, &pi * &c) * 2u32
+        } else {
+            Float::with_val(p, &pi * &c)
+        };
+        let term = Float::with_val(p, &g * &inner);
+        let err = Float::with_val(p, &g * &inner_err) + ulps(&term) + ulps(&head);
+        (head + term, err)
+    };
+    let e = Float::with_val(p, &value / &denom);
+    let err = Float::with_val(p, &err / denom.abs()) + ulps(&e);
+    Ok((e, err))
 }

@@ -101,11 +101,19 @@ pub enum ExponentOrRange {
     One(Exponent),
     /// Every integer in A..=B.
     Range(Range),
+    /// A..=B with real ends (for a stepped sweep).
+    RealRange(Exponent, Exponent),
 }
 
 fn exponent_or_range(s: &str) -> Result<ExponentOrRange, brdfnorm::lobe::Error> {
     if s.contains("..") {
-        range(s).map(ExponentOrRange::Range)
+        range(s).map(ExponentOrRange::Range).or_else(|e| {
+            // Real ends, inclusive only: "0.5..=300".
+            match s.split_once("..=") {
+                Some((a, b)) => Ok(ExponentOrRange::RealRange(exponent(a)?, exponent(b)?)),
+                None => Err(e),
+            }
+        })
     } else {
         exponent(s).map(ExponentOrRange::One)
     }
@@ -371,7 +379,7 @@ pub enum Command {
         /// The lobe (all four with --check-max when omitted).
         #[arg(value_enum, required_unless_present = "check_max")]
         lobe: Option<LobeArg>,
-        /// The exponent (a number), or with --check-max a range A..=B (default 0..=256).
+        /// The exponent (a number), or with --check-max a range A..=B, ends real (default 0..=256).
         #[arg(long, allow_hyphen_values = true, required_unless_present = "check_max", value_parser = exponent_or_range)]
         n: Option<ExponentOrRange>,
         /// Light angles in degrees, comma-separated, each in [0, 90).
@@ -388,6 +396,14 @@ pub enum Command {
         /// Decide for every n in the range whether E(α) ≤ E(0) for all α.
         #[arg(long)]
         check_max: bool,
+        /// With --check-max: the step through the range (any positive real, default 1), e.g.
+        /// `--n 0.5..=300 --step 0.25`.
+        #[arg(long, requires = "check_max", value_parser = exponent)]
+        step: Option<Exponent>,
+        /// Also run the second, independent computation (quadrature: seconds per value) and
+        /// count the two's disagreement in the bound; the table then shows their agreement.
+        #[arg(long, conflicts_with = "check_max")]
+        cross_check: bool,
     },
     /// Generate the verified documentation site (Markdown with GitHub math): an index, and per
     /// lobe the checked derivation, F(n) exactly and to 20 digits, f32 constants and the

@@ -10,6 +10,7 @@ use brdfnorm::report::{self, bundle, shader, site, studies};
 use brdfnorm::study::{approximations, speed_accuracy, stability};
 use brdfnorm::{Error, Result, albedo, verify};
 use clap::CommandFactory;
+use rug::Rational;
 
 use super::args::{Cli, Command, DeriveFormat, DocFormat, ExponentOrRange, Range};
 use super::progress::{bar, spinner};
@@ -163,18 +164,24 @@ pub fn run(command: Command) -> Result<u8> {
             json,
             out,
             check_max,
+            step,
+            cross_check,
         } => {
             if check_max {
-                let (a, b) = match n {
-                    None => (0, 256),
-                    Some(ExponentOrRange::Range(r)) => (r.0, r.1),
-                    Some(ExponentOrRange::One(e)) => (e.exact_integer()?, e.exact_integer()?),
+                let (a, b): (Rational, Rational) = match n {
+                    None => (0.into(), 256.into()),
+                    Some(ExponentOrRange::Range(r)) => (r.0.into(), r.1.into()),
+                    Some(ExponentOrRange::RealRange(a, b)) => {
+                        (a.value().clone(), b.value().clone())
+                    }
+                    Some(ExponentOrRange::One(e)) => (e.value().clone(), e.value().clone()),
                 };
-                let (a, b) = albedo::maximum::check_range(a, b)?;
+                let step = step.map_or_else(|| Rational::from(1), |s| s.value().clone());
+                let ns = albedo::maximum::exponents(&a, &b, &step)?;
                 let lobes = lobe.map_or(Lobe::ALL.to_vec(), |l| vec![l.into()]);
-                let total = lobes.len() as u64 * u64::from(b - a + 1);
+                let total = (lobes.len() * ns.len()) as u64;
                 let progress = bar(total, "checking", json.json);
-                let verdicts = albedo::maximum::check(&lobes, a, b, &|| progress.inc(1));
+                let verdicts = albedo::maximum::check(&lobes, &ns, &|| progress.inc(1));
                 progress.finish_and_clear();
                 let verdicts = verdicts?;
                 print_out(&if json.json {
@@ -193,6 +200,12 @@ pub fn run(command: Command) -> Result<u8> {
                         range: format!("{}..={}", r.0, r.1),
                     });
                 }
+                ExponentOrRange::RealRange(a, b) => {
+                    return Err(Error::RangeNotAllowed {
+                        what: "albedo --n (without --check-max)",
+                        range: format!("{a}..={b}"),
+                    });
+                }
             };
             let angles = if angles.is_empty() {
                 albedo::DEFAULT_ANGLES.to_vec()
@@ -200,7 +213,12 @@ pub fn run(command: Command) -> Result<u8> {
                 angles
             };
             let progress = spinner("integrating".into(), json.json);
-            let rows = albedo::table(lobe, n.value(), &angles, digits);
+            let route = if cross_check {
+                albedo::Route::CrossCheck
+            } else {
+                albedo::Route::Default
+            };
+            let rows = albedo::table(lobe, n.value(), &angles, digits, route);
             progress.finish_and_clear();
             let rows = rows?;
             if let Some(dir) = out {
@@ -274,6 +292,12 @@ pub fn run(command: Command) -> Result<u8> {
                         "approx --n",
                     )?;
                     (a..=b).map(Exponent::from_integer).collect()
+                }
+                ExponentOrRange::RealRange(a, b) => {
+                    return Err(Error::RealRangeNotAllowed {
+                        what: "approx --n",
+                        range: format!("{a}..={b}"),
+                    });
                 }
             };
             let rows = approximations::errors_at(lobe, &ns)?;

@@ -108,17 +108,30 @@ pub fn markdown_site(bench_json: &str) -> Result<Vec<Page>> {
          | lobe | lobe at L = N | F(n) | domain | derivation |\n|---|---|---|---|---|\n",
     );
     let cfg = CheckConfig::default();
-    for lobe in Lobe::ALL {
-        let d = derivation(lobe)?;
-        let r = check(&d, &cfg, None);
+    // The pages share nothing, so they are computed side by side: the four derivation checks,
+    // the stability map, the albedo curves and check, and the example files.
+    let lobe_pages = || -> Result<Vec<(Lobe, usize, String, Page)>> {
+        use rayon::prelude::*;
+        Lobe::ALL
+            .par_iter()
+            .map(|&lobe| {
+                let r = check(&derivation(lobe)?, &cfg, None);
+                let page = lobe_page(lobe, &r, cfg.exact)?;
+                Ok((lobe, r.steps.len(), r.symbolic_summary(), page))
+            })
+            .collect()
+    };
+    let (lobes, (stability, (albedo, format))) = rayon::join(lobe_pages, || {
+        rayon::join(stability_pages, || rayon::join(albedo_pages, format_page))
+    });
+    for (lobe, steps, summary, page) in lobes? {
         let (l, f, dom) = lobe_latex(lobe);
         let _ = writeln!(
             index,
-            "| [{lobe}](lobes/{lobe}.md) | ${l}$ | ${f}$ | {dom} | {} steps: {} |",
-            r.steps.len(),
-            md_escape(&r.symbolic_summary())
+            "| [{lobe}](lobes/{lobe}.md) | ${l}$ | ${f}$ | {dom} | {steps} steps: {} |",
+            md_escape(&summary)
         );
-        pages.push(lobe_page(lobe, &r, cfg.exact)?);
+        pages.push(page);
     }
     index.push_str(
         "\nEach lobe page has the derivation (each step's rule, side conditions and the strength \
@@ -132,9 +145,9 @@ pub fn markdown_site(bench_json: &str) -> Result<Vec<Page>> {
          - [The `.deriv` format](deriv-format.md), with the checked example files.\n",
     );
     pages.extend(bench_pages(bench_json)?);
-    pages.extend(stability_pages()?);
-    pages.extend(albedo_pages()?);
-    pages.push(format_page());
+    pages.extend(stability?);
+    pages.extend(albedo?);
+    pages.push(format);
     pages.insert(
         0,
         Page {
@@ -367,7 +380,8 @@ fn albedo_pages() -> Result<Vec<Page>> {
         let _ = writeln!(s, "## {lobe}\n\n![{lobe}]({name})\n");
     }
     let (a, b) = ALBEDO_CHECK;
-    let verdicts = maximum::check(&Lobe::ALL, a, b, &|| {})?;
+    let ns = maximum::exponents(&a.into(), &b.into(), &1.into())?;
+    let verdicts = maximum::check(&Lobe::ALL, &ns, &|| {})?;
     let _ = writeln!(
         s,
         "## Is the maximum at L = N?\n\nThe check of `brdfnorm albedo --check-max` for n = {a}..={b} \
@@ -384,6 +398,7 @@ fn albedo_pages() -> Result<Vec<Page>> {
 fn format_page() -> Page {
     use crate::derivation::file::parse_file;
     use crate::derivation::user::check_file;
+    use rayon::prelude::*;
     let mut s = String::from("[index](index.md)\n\n# The `.deriv` format\n\n");
     s.push_str(
         include_str!("../../docs/deriv-format.md")
@@ -391,8 +406,9 @@ fn format_page() -> Page {
             .trim_start(),
     );
     s.push_str("\n\n## The example files, checked\n\n");
-    for (name, text) in EXAMPLES {
-        let verdict = match parse_file(text.as_bytes()) {
+    let verdicts: Vec<String> = EXAMPLES
+        .par_iter()
+        .map(|(name, text)| match parse_file(text.as_bytes()) {
             Ok(f) => {
                 let r = check_file(name, &f, (0, 64), 30);
                 match r.first_failure {
@@ -401,7 +417,9 @@ fn format_page() -> Page {
                 }
             }
             Err(e) => format!("does not parse: {}", e.message),
-        };
+        })
+        .collect();
+    for ((name, text), verdict) in EXAMPLES.iter().zip(verdicts) {
         let _ = writeln!(s, "### `{name}` — {verdict}\n\n```text\n{}```\n", text);
     }
     Page {

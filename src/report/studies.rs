@@ -160,9 +160,10 @@ pub fn points_csv(points: &[Point]) -> String {
 /// The verdict table as text: one line per lobe, then every violation.
 pub fn maximum_text(verdicts: &[Verdict]) -> String {
     let mut s = format!(
-        "Is E(α) ≤ E(0) for all α ∈ [0°, 90°)? Scan every {STEP_DEG}° (64-bit half-vector / \
-         closed-form evaluation), golden-section refinement at interior maxima, E″(0) from a \
-         256-bit second difference (E′(0) = 0 by symmetry).\n\n"
+        "Is E(α) ≤ E(0) for all α ∈ [0°, 90°)? Scan every {STEP_DEG}° (Phong: closed forms at \
+         64 bits; Blinn–Phong: the half-vector integral in f64), golden-section refinement at \
+         interior maxima, E″(0) from a second difference at 256 bits (Phong) or 96 bits \
+         (Blinn–Phong) (E′(0) = 0 by symmetry).\n\n"
     );
     s.push_str(&format!(
         "{:<18} {:>11} {:>7} {:>10} {:>24} {:>22}\n",
@@ -173,8 +174,8 @@ pub fn maximum_text(verdicts: &[Verdict]) -> String {
     for lobe in lobes {
         let vs: Vec<&Verdict> = verdicts.iter().filter(|v| v.lobe == lobe).collect();
         let (lo, hi) = (
-            vs.iter().map(|v| v.n).min().unwrap_or(0),
-            vs.iter().map(|v| v.n).max().unwrap_or(0),
+            vs.iter().map(|v| v.n).fold(f64::INFINITY, f64::min),
+            vs.iter().map(|v| v.n).fold(f64::NEG_INFINITY, f64::max),
         );
         let holds = vs.iter().filter(|v| v.holds).count();
         let best = vs
@@ -228,21 +229,27 @@ pub fn maximum_text(verdicts: &[Verdict]) -> String {
 }
 
 /// The directional-energy table of `albedo`: E(α) and F(n)·E(α) to `digits` digits per angle,
-/// and how far the two independent computations agree.
+/// and, for a cross-checked table, how far the two independent computations agree.
 pub fn albedo_text(lobe: Lobe, n: &str, digits: u64, rows: &[AlbedoRow]) -> String {
     let w = digits as usize + 6;
+    let cross = rows.iter().any(|r| r.agreement_digits.is_some());
     let mut s = format!(
-        "{lobe}, n = {n}: directional energy E(α) and normalized albedo F(n)·E(α) = E(α)/E(0), {digits} digits\n{:>8}  {:>w$}  {:>w$}  {:>10}\n",
-        "α (°)", "E(α)", "F(n)·E(α)", "agree",
+        "{lobe}, n = {n}: directional energy E(α) and normalized albedo F(n)·E(α) = E(α)/E(0), {digits} digits\n{:>8}  {:>w$}  {:>w$}",
+        "α (°)", "E(α)", "F(n)·E(α)",
     );
+    s.push_str(if cross { "       agree\n" } else { "\n" });
     for r in rows {
-        let _ = writeln!(
-            s,
-            "{:>8}  {:>w$}  {:>w$}  {:>10.1}",
-            r.alpha_deg, r.energy, r.albedo, r.agreement_digits,
-        );
+        let _ = write!(s, "{:>8}  {:>w$}  {:>w$}", r.alpha_deg, r.energy, r.albedo);
+        match r.agreement_digits {
+            Some(a) => {
+                let _ = writeln!(s, "  {a:>10.1}");
+            }
+            None => s.push('\n'),
+        }
     }
-    s.push_str("agree: decimal digits to which the two independent computations agree at the final precision\n");
+    if cross {
+        s.push_str("agree: decimal digits to which the two independent computations agree at the final precision\n");
+    }
     s
 }
 

@@ -128,6 +128,86 @@ pub fn gauss_legendre_mp(
     three_orders(k, full, &half, &quarter, target_bits)
 }
 
+/// ∫ₐᵇ f for an f analytic on [a, b], by k-point Gauss–Legendre panels bisected until each
+/// panel's rule agrees with the sum of the rule on its two halves to within its share of `tol`
+/// (proportional to its width), at `prec` bits with the nodes of the one cache. `noise` is how
+/// many ulps of its own size an integrand value may be off (a steep power tⁿ turns an ulp of t
+/// into n): a panel whose two values differ by no more than that rounding floor is settled too,
+/// since bisecting cannot get below it, and the floor joins the claim — so a precision too low
+/// for the tolerance gives a wide claim at once instead of endless bisection.
+///
+/// The error claim is the sum of the panels' differences plus their floors — an estimate, not a
+/// bound: for an analytic f the two-panel value is far more accurate than the difference says.
+/// Near-singularities just off the interval (at distance d from an end) cost about
+/// log₂((b − a)/d) levels of bisection there, not a slower rule everywhere. After `max_splits`
+/// bisections the remaining panels are accepted as they are and the result is marked not
+/// converged, its claim still the honest sum.
+///
+/// ```
+/// use brdfnorm::numeric::quadrature::gauss_legendre_adaptive;
+/// use rug::Float;
+/// let p = 200;
+/// let (zero, one) = (Float::with_val(p, 0), Float::with_val(p, 1));
+/// // ∫₀¹ dx/(x + 10⁻⁶) = ln(1 + 10⁶): a pole just left of the interval.
+/// let eps = Float::with_val(p, 1e-6);
+/// let f = |x: &Float| Float::with_val(p, x + &eps).recip();
+/// let tol = Float::with_val(p, 1) >> 180u32;
+/// let q = gauss_legendre_adaptive(&f, &zero, &one, 24, p, &tol, 4, 10_000);
+/// let exact = Float::with_val(p, Float::with_val(p, 1) / &eps + 1u32).ln();
+/// assert!(q.converged && q.error < 1e-50);
+/// assert!(Float::with_val(p, &q.value - &exact).abs() <= q.error);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn gauss_legendre_adaptive(
+    f: &dyn Fn(&Float) -> Float,
+    a: &Float,
+    b: &Float,
+    k: usize,
+    prec: u32,
+    tol: &Float,
+    noise: u32,
+    max_splits: usize,
+) -> Quadrature {
+    let k = k.max(4);
+    let nodes = gauss_legendre_nodes_mp(k, prec);
+    let (a, b) = (Float::with_val(prec, a), Float::with_val(prec, b));
+    let whole = Float::with_val(prec, &b - &a);
+    let mut value = Float::with_val(prec, 0);
+    let mut error = Float::with_val(prec, 0);
+    let mut evaluations = k as u64;
+    let mut converged = true;
+    let mut splits = 0usize;
+    let first = apply(f, &a, &b, &nodes);
+    let mut stack = vec![(a, b, first)];
+    let floor_ulps = noise.saturating_add(k as u32 + 8);
+    while let Some((lo, hi, [g, _])) = stack.pop() {
+        let mid = Float::with_val(prec, &lo + &hi) / 2u32;
+        let left = apply(f, &lo, &mid, &nodes);
+        let right = apply(f, &mid, &hi, &nodes);
+        evaluations += 2 * k as u64;
+        let two = Float::with_val(prec, &left[0] + &right[0]);
+        let diff = Float::with_val(prec, &g - &two).abs();
+        let share = Float::with_val(prec, tol * Float::with_val(prec, &hi - &lo)) / &whole;
+        let floor = (Float::with_val(prec, &left[1] + &right[1]) * floor_ulps) >> prec;
+        let settled = diff <= share || diff <= Float::with_val(prec, &floor * 2u32);
+        if settled || splits >= max_splits {
+            converged &= settled;
+            value += two;
+            error += diff + floor;
+        } else {
+            splits += 1;
+            stack.push((mid.clone(), hi, right));
+            stack.push((lo, mid, left));
+        }
+    }
+    Quadrature {
+        value,
+        error,
+        evaluations,
+        converged,
+    }
+}
+
 /// ∫ₐᵇ p for a polynomial p of degree ≤ `degree`, with the ⌈(degree + 1)/2⌉-point rule, which
 /// integrates it exactly: the only error is rounding — in the nodes (≈ 2^(−prec), moving p by
 /// |p′|·2^(−prec)) and in the sum. The claim is (8k + 64 + 4·degree) ulps of Σ|wᵢ p(xᵢ)|, which

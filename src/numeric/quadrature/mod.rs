@@ -18,7 +18,9 @@ pub use f64_rules::{
 pub use gauss_laguerre_mp::{
     PeakMap, gauss_laguerre_mp, gauss_laguerre_nodes_mp, peak_laguerre_mp,
 };
-pub use gauss_legendre_mp::{gauss_legendre_mp, gauss_legendre_nodes_mp, gauss_legendre_poly_mp};
+pub use gauss_legendre_mp::{
+    gauss_legendre_adaptive, gauss_legendre_mp, gauss_legendre_nodes_mp, gauss_legendre_poly_mp,
+};
 pub use monte_carlo::{Sampling, hemisphere_monte_carlo};
 pub use orthopoly::extrapolated_error;
 pub use romberg_mp::romberg_mp;
