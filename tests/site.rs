@@ -141,7 +141,7 @@ fn the_html_site_carries_its_math_as_mathml_and_links_html_pages() {
 #[test]
 fn the_latex_document_is_ascii_and_balanced() {
     let pages = brdfnorm::report::site::latex_document().unwrap();
-    let t = &pages[0].text;
+    let t = std::str::from_utf8(&pages[0].bytes).unwrap();
     assert!(t.starts_with("\\documentclass") && t.ends_with("\\end{document}\n"));
     assert!(t.is_ascii());
     assert_eq!(t.matches('{').count(), t.matches('}').count());

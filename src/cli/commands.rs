@@ -253,13 +253,13 @@ pub fn run(command: Command) -> Result<u8> {
             };
             let progress = spinner("generating the site".into(), false);
             let pages = match format {
-                DocFormat::Html => site::html_site(&json),
+                DocFormat::Html => site::html_site(&json).map(site::files),
                 DocFormat::Latex => site::latex_document(),
-                DocFormat::Markdown => site::markdown_site(&json),
+                DocFormat::Markdown => site::markdown_site(&json).map(site::files),
             };
             progress.finish_and_clear();
             let pages = pages?;
-            site::write(&out, &pages)?;
+            bundle::write(&out, &pages)?;
             print_out(&format!(
                 "wrote {} pages under {}\n",
                 pages.len(),

@@ -1,5 +1,5 @@
-//! SVG charts of the speed-against-accuracy study (plotters, SVG backend: text as SVG text, so no
-//! fonts are needed and the files are small).
+//! Charts (plotters): SVG for the site — text as SVG text, so no fonts are needed and the files
+//! are small — and PNG for the LaTeX document, which pdflatex cannot include as SVG.
 
 use plotters::prelude::*;
 
@@ -36,6 +36,21 @@ fn lighter(c: RGBColor) -> RGBColor {
 pub struct ChartError(String);
 
 type Chart = Result<String, ChartError>;
+
+/// Plotters measures text (for legends and labels, in SVG too) and rasterizes it (in PNG) with a
+/// registered font: DejaVu Sans, built in (assets/fonts, with its licence), so every chart is
+/// the same on every machine and none depends on the fonts installed.
+fn ensure_font() {
+    static FONT: std::sync::Once = std::sync::Once::new();
+    FONT.call_once(|| {
+        // Registering can only fail on a malformed font, and this one is fixed at build time.
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            include_bytes!("../../assets/fonts/DejaVuSans.ttf"),
+        );
+    });
+}
 
 /// The legend box, in one style for every chart.
 fn legend<'a, DB, X, Y>(
@@ -106,6 +121,7 @@ fn err<E: std::fmt::Display>(e: E) -> ChartError {
 /// Correct digits against time (log scale), one curve per method (and digit target), for one
 /// lobe and n: the Pareto front of every way of getting the number.
 pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
+    ensure_font();
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
@@ -182,6 +198,7 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
 /// down as the lobe sharpens. (The arbitrary-precision methods reach their targets everywhere
 /// and would flatten this scale; their costs are in the digits-against-time charts.)
 pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
+    ensure_font();
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
@@ -236,6 +253,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
 /// every converged run — honest where ≥ 0. One row per method, so the f64 rules (claims near 16
 /// digits) and the 10³-digit rules are each visible on one axis.
 pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
+    ensure_font();
     let rows: Vec<(Method, Vec<f64>)> = Method::ALL
         .iter()
         .filter_map(|&m| {
@@ -303,6 +321,7 @@ pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
 /// and f64, and the f64 methods; left panel n ∈ [−6, 10] linear, right panel n ∈ [10, 10⁷] log.
 /// NaN or infinite results are drawn at the top of the scale (10²⁰ ulps); errors above it clip.
 pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe::Lobe) -> Chart {
+    ensure_font();
     use crate::lobe::forms::Form;
     use crate::numeric::binary::Binary;
     use crate::study::stability::Source;
@@ -409,45 +428,88 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
     Ok(svg)
 }
 
-/// Normalized albedo F(n)·E(α) = E(α)/E(0) against the light angle, one curve per n.
+/// Normalized albedo F(n)·E(α) = E(α)/E(0) against the light angle, one curve per n (SVG).
 pub fn albedo(lobe: crate::lobe::Lobe, curves: &[crate::albedo::Curve]) -> Chart {
+    ensure_font();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let ymax = curves
-            .iter()
-            .flat_map(|c| c.1.iter().map(|p| p.1))
-            .fold(1.0, f64::max)
-            * 1.05;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!("{lobe}: normalized albedo F(n)·E(α) against the light angle"),
-                ("sans-serif", 20),
-            )
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(0.0..90.0, 0.0..ymax)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("light angle α from the normal (degrees)")
-            .y_desc("F(n)·E(α) = E(α)/E(0)")
-            .draw()
-            .map_err(err)?;
-        for (i, (n, pts)) in curves.iter().enumerate() {
-            let c = PALETTE[i % PALETTE.len()];
-            chart
-                .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
-                .map_err(err)?
-                .label(format!("n = {n}"))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
-        }
-        legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
+        let root = SVGBackend::with_string(&mut svg, ALBEDO_SIZE).into_drawing_area();
+        draw_albedo(&root, lobe, curves)?;
         root.present().map_err(err)?;
     }
     Ok(svg)
+}
+
+/// [`albedo`] as a PNG image of the same size, for documents that cannot include SVG (pdflatex's
+/// `\includegraphics`).
+///
+/// # Errors
+/// A drawing or encoding failure.
+pub fn albedo_png(
+    lobe: crate::lobe::Lobe,
+    curves: &[crate::albedo::Curve],
+) -> Result<Vec<u8>, ChartError> {
+    png(ALBEDO_SIZE, &|root| draw_albedo(root, lobe, curves))
+}
+
+const ALBEDO_SIZE: (u32, u32) = (900, 560);
+
+/// Draws with the bitmap backend at `size` and encodes the pixels as PNG.
+fn png(
+    size: (u32, u32),
+    draw: &dyn Fn(&DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), ChartError>,
+) -> Result<Vec<u8>, ChartError> {
+    ensure_font();
+    let (w, h) = size;
+    let mut buf = vec![0u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        draw(&root)?;
+        root.present().map_err(err)?;
+    }
+    let img = image::RgbImage::from_raw(w, h, buf).ok_or_else(|| err("pixel buffer size"))?;
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Png).map_err(err)?;
+    Ok(out.into_inner())
+}
+
+fn draw_albedo<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    lobe: crate::lobe::Lobe,
+    curves: &[crate::albedo::Curve],
+) -> Result<(), ChartError>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let ymax = curves
+        .iter()
+        .flat_map(|c| c.1.iter().map(|p| p.1))
+        .fold(1.0, f64::max)
+        * 1.05;
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!("{lobe}: normalized albedo F(n)·E(α) against the light angle"),
+            ("sans-serif", 20),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0..90.0, 0.0..ymax)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("light angle α from the normal (degrees)")
+        .y_desc("F(n)·E(α) = E(α)/E(0)")
+        .draw()
+        .map_err(err)?;
+    for (i, (n, pts)) in curves.iter().enumerate() {
+        let c = PALETTE[i % PALETTE.len()];
+        chart
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
+            .map_err(err)?
+            .label(format!("n = {n}"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+    }
+    legend(&mut chart, SeriesLabelPosition::LowerLeft)
 }
