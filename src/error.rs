@@ -52,6 +52,20 @@ pub enum Error {
         /// The range as given.
         range: String,
     },
+    /// `albedo --table --angles` that is not one sample count (bad input).
+    #[error("albedo --table --angles takes one sample count K from 1 to {max}, not {given}")]
+    TableSamples {
+        /// What was given.
+        given: String,
+        /// The limit.
+        max: usize,
+    },
+    /// A binary format with no file to write it to (bad input).
+    #[error("{format} is binary: give --out FILE")]
+    BinaryToTerminal {
+        /// The format.
+        format: &'static str,
+    },
     /// A range where the command takes one exponent.
     #[error("{what} takes one exponent, not the range {range}")]
     RangeNotAllowed {
@@ -80,7 +94,9 @@ impl Error {
             | Error::Read { .. }
             | Error::Document { .. }
             | Error::RangeNotAllowed { .. }
-            | Error::RealRangeNotAllowed { .. } => true,
+            | Error::RealRangeNotAllowed { .. }
+            | Error::TableSamples { .. }
+            | Error::BinaryToTerminal { .. } => true,
         }
     }
 

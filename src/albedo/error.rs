@@ -36,6 +36,18 @@ pub enum Error {
         /// The exponent, as given.
         n: String,
     },
+    /// A compensation table of a size it does not take (bad input).
+    #[error(
+        "a compensation table takes 1 to {max} exponents and 1 to {max} angles, not {rows} and {samples}"
+    )]
+    TableSize {
+        /// Exponents asked for.
+        rows: usize,
+        /// Samples per row asked for.
+        samples: usize,
+        /// The limit of each.
+        max: usize,
+    },
     /// One of the quadratures did not converge (an internal failure).
     #[error("the {part} quadrature did not converge")]
     Quadrature {
@@ -72,7 +84,8 @@ impl Error {
             | Error::NotAnAngle(_)
             | Error::AngleOutOfRange(_)
             | Error::CheckMaxRange { .. }
-            | Error::ObliqueDiverges { .. } => true,
+            | Error::ObliqueDiverges { .. }
+            | Error::TableSize { .. } => true,
         }
     }
 }

@@ -56,7 +56,7 @@ pub fn exponents(start: &Rational, end: &Rational, step: &Rational) -> Result<Ve
     }
     let count = count.numer().to_i64().ok_or_else(bad)?;
     Ok((0..=count)
-        .map(|k| Rational::from(start + Rational::from(step * k)).to_f64())
+        .map(|k| (start + Rational::from(step * k)).to_f64())
         .collect())
 }
 

@@ -17,6 +17,7 @@
 //! to D digits only when that bound decides every digit (Ziv's loop on the precision).
 
 pub mod blinn;
+pub mod compensation;
 mod error;
 mod incomplete_beta;
 mod integrals;

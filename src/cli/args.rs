@@ -103,9 +103,18 @@ pub enum ExponentOrRange {
     Range(Range),
     /// A..=B with real ends (for a stepped sweep).
     RealRange(Exponent, Exponent),
+    /// A comma-separated list of exponents.
+    List(Vec<Exponent>),
 }
 
 fn exponent_or_range(s: &str) -> Result<ExponentOrRange, brdfnorm::lobe::Error> {
+    if s.contains(',') {
+        return s
+            .split(',')
+            .map(exponent)
+            .collect::<Result<Vec<_>, _>>()
+            .map(ExponentOrRange::List);
+    }
     if s.contains("..") {
         range(s).map(ExponentOrRange::Range).or_else(|e| {
             // Real ends, inclusive only: "0.5..=300".
@@ -119,16 +128,12 @@ fn exponent_or_range(s: &str) -> Result<ExponentOrRange, brdfnorm::lobe::Error> 
     }
 }
 
+/// A number of degrees (or, with `albedo --table`, a sample count); the range is checked by the
+/// command, since the two readings differ.
 fn angle(s: &str) -> Result<f64, brdfnorm::albedo::Error> {
-    let v: f64 = s
-        .trim()
+    s.trim()
         .parse()
-        .map_err(|_| brdfnorm::albedo::Error::NotAnAngle(s.to_string()))?;
-    if (0.0..90.0).contains(&v) {
-        Ok(v)
-    } else {
-        Err(brdfnorm::albedo::Error::AngleOutOfRange(v))
-    }
+        .map_err(|_| brdfnorm::albedo::Error::NotAnAngle(s.to_string()))
 }
 
 /// `derive --format`.
@@ -373,16 +378,18 @@ pub enum Command {
     /// digits (two independent computations agreeing), a chart, or the check that the maximum
     /// is at α = 0.
     #[command(
-        after_help = "Examples:\n  brdfnorm albedo blinn-phong-brdf --n 16\n  brdfnorm albedo phong --n 10 --angles 0,45,80 --digits 30 --json\n  brdfnorm albedo blinn-phong --n 64 --out albedo-out\n  brdfnorm albedo --check-max --n 0..=256"
+        after_help = "Examples:\n  brdfnorm albedo blinn-phong-brdf --n 16\n  brdfnorm albedo phong --n 10 --angles 0,45,80 --digits 30 --json\n  brdfnorm albedo blinn-phong --n 64 --out albedo-out\n  brdfnorm albedo --check-max --n 0..=256\n  brdfnorm albedo blinn-phong-brdf --table --n 1..=256 --angles 64 --format exr --out comp.exr\n  brdfnorm albedo phong --table --n 1,4,16 --angles 32 --ratio --format glsl"
     )]
     Albedo {
         /// The lobe (all four with --check-max when omitted).
         #[arg(value_enum, required_unless_present = "check_max")]
         lobe: Option<LobeArg>,
-        /// The exponent (a number), or with --check-max a range A..=B, ends real (default 0..=256).
+        /// The exponent (a number); with --check-max a range A..=B, ends real (default 0..=256);
+        /// with --table a list N1,N2,… or an integer range A..=B.
         #[arg(long, allow_hyphen_values = true, required_unless_present = "check_max", value_parser = exponent_or_range)]
         n: Option<ExponentOrRange>,
-        /// Light angles in degrees, comma-separated, each in [0, 90).
+        /// Light angles in degrees, comma-separated, each in [0, 90); with --table, the number K
+        /// of samples per row (uniform in cos α, at the texel centres (j + ½)/K).
         #[arg(long, value_delimiter = ',', value_parser = angle, conflicts_with = "check_max")]
         angles: Vec<f64>,
         /// Significant digits, correctly rounded (1..=60).
@@ -390,9 +397,20 @@ pub enum Command {
         digits: u64,
         #[command(flatten)]
         json: Json,
-        /// Write DIR/albedo-<lobe>.svg: F(n)·E(α) for n ∈ {1, 4, 16, 64, 256} and the given n.
+        /// Write DIR/albedo-<lobe>.svg: F(n)·E(α) for n ∈ {1, 4, 16, 64, 256} and the given n;
+        /// with --table, the file to write the table to (required for exr; default: stdout).
         #[arg(long, conflicts_with = "check_max")]
         out: Option<PathBuf>,
+        /// Write an energy-compensation table: 1/E(α) (or E(α)/E(0) with --ratio) per exponent
+        /// and per sample of cos α, each entry correctly rounded to f32.
+        #[arg(long, conflicts_with_all = ["check_max", "cross_check", "digits"])]
+        table: bool,
+        /// With --table: E(α)/E(0), the albedo of the normalized lobe, instead of 1/E(α).
+        #[arg(long, requires = "table")]
+        ratio: bool,
+        /// With --table: the table's format.
+        #[arg(long, value_enum, requires = "table", default_value = "json")]
+        format: brdfnorm::report::compensation::Format,
         /// Decide for every n in the range whether E(α) ≤ E(0) for all α.
         #[arg(long)]
         check_max: bool,

@@ -166,6 +166,9 @@ pub fn run(command: Command) -> Result<u8> {
             check_max,
             step,
             cross_check,
+            table,
+            ratio,
+            format,
         } => {
             if check_max {
                 let (a, b): (Rational, Rational) = match n {
@@ -175,6 +178,16 @@ pub fn run(command: Command) -> Result<u8> {
                         (a.value().clone(), b.value().clone())
                     }
                     Some(ExponentOrRange::One(e)) => (e.value().clone(), e.value().clone()),
+                    Some(ExponentOrRange::List(l)) => {
+                        return Err(Error::RangeNotAllowed {
+                            what: "albedo --check-max --n (a range A..=B with --step)",
+                            range: l
+                                .iter()
+                                .map(ToString::to_string)
+                                .collect::<Vec<_>>()
+                                .join(","),
+                        });
+                    }
                 };
                 let step = step.map_or_else(|| Rational::from(1), |s| s.value().clone());
                 let ns = albedo::maximum::exponents(&a, &b, &step)?;
@@ -192,6 +205,9 @@ pub fn run(command: Command) -> Result<u8> {
                 return Ok(u8::from(!verdicts.iter().all(|v| v.holds)));
             }
             let lobe = Lobe::from(lobe.expect("clap requires LOBE without --check-max"));
+            if table {
+                return compensation_table(lobe, n, &angles, ratio, format, out.as_deref(), json);
+            }
             let n = match n.expect("clap requires --n without --check-max") {
                 ExponentOrRange::One(e) => e,
                 ExponentOrRange::Range(r) => {
@@ -204,6 +220,16 @@ pub fn run(command: Command) -> Result<u8> {
                     return Err(Error::RangeNotAllowed {
                         what: "albedo --n (without --check-max)",
                         range: format!("{a}..={b}"),
+                    });
+                }
+                ExponentOrRange::List(l) => {
+                    return Err(Error::RangeNotAllowed {
+                        what: "albedo --n (without --table)",
+                        range: l
+                            .iter()
+                            .map(ToString::to_string)
+                            .collect::<Vec<_>>()
+                            .join(","),
                     });
                 }
             };
@@ -299,6 +325,7 @@ pub fn run(command: Command) -> Result<u8> {
                         range: format!("{a}..={b}"),
                     });
                 }
+                ExponentOrRange::List(l) => l,
             };
             let rows = approximations::errors_at(lobe, &ns)?;
             print_out(&if json.json {
@@ -399,6 +426,83 @@ pub fn run(command: Command) -> Result<u8> {
 }
 
 /// Writes to standard output; a closed pipe (e.g. `| head`) is not an error worth a panic.
+/// `albedo LOBE --table`: the exponents (a list, one, or an integer range), K from `--angles`,
+/// the table to stdout or, atomically, to `out`.
+fn compensation_table(
+    lobe: Lobe,
+    n: Option<ExponentOrRange>,
+    angles: &[f64],
+    ratio: bool,
+    format: report::compensation::Format,
+    out: Option<&std::path::Path>,
+    json: super::args::Json,
+) -> Result<u8> {
+    use albedo::compensation::{MAX_SAMPLES, Quantity};
+    let ns: Vec<(Rational, String)> = match n.expect("clap requires --n with a lobe") {
+        ExponentOrRange::One(e) => vec![(e.value().clone(), e.to_string())],
+        ExponentOrRange::List(l) => l
+            .iter()
+            .map(|e| (e.value().clone(), e.to_string()))
+            .collect(),
+        ExponentOrRange::Range(r) => {
+            let (a, b) = checked_range(
+                r.0,
+                r.1,
+                1_000_000,
+                MAX_SAMPLES as u64,
+                "albedo --table --n",
+            )?;
+            (a..=b)
+                .map(|k| (Rational::from(k), k.to_string()))
+                .collect()
+        }
+        ExponentOrRange::RealRange(a, b) => {
+            return Err(Error::RealRangeNotAllowed {
+                what: "albedo --table --n",
+                range: format!("{a}..={b}"),
+            });
+        }
+    };
+    let samples = match angles {
+        [k] if k.fract() == 0.0 && *k >= 1.0 && *k <= MAX_SAMPLES as f64 => *k as usize,
+        [] => 64,
+        _ => {
+            return Err(Error::TableSamples {
+                given: angles
+                    .iter()
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+                    .join(","),
+                max: MAX_SAMPLES,
+            });
+        }
+    };
+    if !format.is_text() && out.is_none() {
+        return Err(Error::BinaryToTerminal { format: "exr" });
+    }
+    let quantity = if ratio {
+        Quantity::Ratio
+    } else {
+        Quantity::InverseEnergy
+    };
+    let progress = bar(ns.len() as u64, "tabulating", json.json);
+    let t = albedo::compensation::table(lobe, &ns, samples, quantity, &|| progress.inc(1));
+    progress.finish_and_clear();
+    let bytes = report::compensation::render(&t?, format)?;
+    match out {
+        Some(path) => {
+            let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+            let name = path
+                .file_name()
+                .and_then(|f| f.to_str())
+                .ok_or_else(|| report::Error::NotAFileName(path.to_path_buf()))?;
+            report::files::write_atomic(dir.unwrap_or(std::path::Path::new(".")), name, &bytes)?;
+        }
+        None => print_out(&String::from_utf8_lossy(&bytes)),
+    }
+    Ok(0)
+}
+
 fn print_out(s: &str) {
     let mut out = std::io::stdout().lock();
     let _ = out.write_all(s.as_bytes()).and_then(|()| out.flush());

@@ -455,10 +455,11 @@ pub fn albedo_png(
 const ALBEDO_SIZE: (u32, u32) = (900, 560);
 
 /// Draws with the bitmap backend at `size` and encodes the pixels as PNG.
-fn png(
-    size: (u32, u32),
-    draw: &dyn Fn(&DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), ChartError>,
-) -> Result<Vec<u8>, ChartError> {
+/// Draws a chart on a bitmap area.
+type BitmapDraw<'a> =
+    dyn Fn(&DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), ChartError> + 'a;
+
+fn png(size: (u32, u32), draw: &BitmapDraw<'_>) -> Result<Vec<u8>, ChartError> {
     ensure_font();
     let (w, h) = size;
     let mut buf = vec![0u8; w as usize * h as usize * 3];
@@ -469,7 +470,8 @@ fn png(
     }
     let img = image::RgbImage::from_raw(w, h, buf).ok_or_else(|| err("pixel buffer size"))?;
     let mut out = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut out, image::ImageFormat::Png).map_err(err)?;
+    img.write_to(&mut out, image::ImageFormat::Png)
+        .map_err(err)?;
     Ok(out.into_inner())
 }
 

@@ -26,6 +26,9 @@ pub enum Error {
     /// A chart could not be drawn (an internal failure).
     #[error(transparent)]
     Chart(#[from] super::chart::ChartError),
+    /// An image could not be encoded (an internal failure).
+    #[error("encoding an image failed: {0}")]
+    Image(String),
     /// WGSL has no 64-bit float (bad input).
     #[error("WGSL has no f64 type; its constants are f32")]
     WgslHasNoF64,
@@ -50,7 +53,10 @@ impl Error {
         match self {
             Error::NotADirectory(_) | Error::Write { .. } | Error::WgslHasNoF64 => true,
             Error::BenchData(_) => true,
-            Error::NotAFileName(_) | Error::Chart(_) | Error::BuiltinDerivation(_) => false,
+            Error::NotAFileName(_)
+            | Error::Chart(_)
+            | Error::Image(_)
+            | Error::BuiltinDerivation(_) => false,
             Error::Lobe(e) => e.is_bad_input(),
             Error::Albedo(e) => e.is_bad_input(),
             Error::Study(e) => e.is_bad_input(),

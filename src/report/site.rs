@@ -681,7 +681,9 @@ pub fn latex_document() -> Result<Vec<super::bundle::File>> {
                 shader::literal32(f32v)
             );
         }
-        s.push_str("\\bottomrule\n\\end{tabular}}\n\n\\subsection*{Approximations}\n\\begin{itemize}\n");
+        s.push_str(
+            "\\bottomrule\n\\end{tabular}}\n\n\\subsection*{Approximations}\n\\begin{itemize}\n",
+        );
         for a in approximations::for_lobe(lobe) {
             let an = approximations::analyze(&a)?;
             let over = an
