@@ -124,7 +124,7 @@ pub fn r_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
 /// E(α) for any real n of the lobe's domain by Mallett and Yuksel's closed forms
 /// ("Constant-Time Energy-Normalization for the Phong Specular BRDFs", The Visual Computer 2020;
 /// docs/math.md, § Directional energy), with h = n/2, s = sin α, c = cos α and the incomplete
-/// beta function of [`super::incomplete_beta`]:
+/// beta function (summed by the series of `albedo/incomplete_beta.rs`):
 ///
 /// - `phong`: E = [2π − √π·Γ(h+1)/Γ(h+½)·B(s²; h+½, ½)]/(n+1);
 /// - `phong-brdf`: E = [2πc + √π·Γ(h+½)/Γ(h+1)·(sⁿ − c·h·B(s²; h, ½))]/(n+2).
