@@ -461,8 +461,18 @@ fn approx_at_one_exponent_and_over_a_range() {
     // 40·(2^(−16) + 32)/(34·36) = 9320680/8912896, independently of the tool.
     let want = 9_320_680.0 / 8_912_896.0 - 1.0;
     let line = out.lines().find(|l| l.contains("(n+8)/(8π)")).expect(&out);
-    assert!(line.contains(&format!("{:+.4}%", 100.0 * want)), "{line}");
+    // Four significant digits: +4.575%.
+    assert!(line.contains(&format!("{:+.3}%", 100.0 * want)), "{line}");
     assert!(line.contains("1.521918418"), "{line}");
+    // The large-n form errs by 38.25·(32 + 2^(−16))/1224 − 1 = 2^(−16)·38.25/1224 ≈ 4.768·10⁻⁷:
+    // printed to its significant digits, not as +0.0000%.
+    let want = 38.25 / 1224.0 / 65536.0;
+    assert_eq!(format!("{:.3e}", 100.0 * want), "4.768e-5");
+    let line = out
+        .lines()
+        .find(|l| l.contains("(n+6+8/n)/(8π)"))
+        .expect(&out);
+    assert!(line.ends_with("+4.768·10⁻⁵%"), "{line}");
     let o = brdfnorm(&["approx", "blinn-phong-brdf", "--n", "0..=4", "--json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();

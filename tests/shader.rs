@@ -63,7 +63,7 @@ fn every_format_matches_its_golden_file() {
 fn literals_read_back_as_the_rounded_values() {
     for lobe in Lobe::ALL {
         let rows = brdfnorm::lobe::constants::table(lobe, 0, 300).unwrap();
-        for (x, y) in rows {
+        for &(x, y) in &rows {
             let l = shader::literal32(x);
             assert_eq!(l.parse::<f32>().unwrap(), x, "{l}");
             assert!(
@@ -71,9 +71,13 @@ fn literals_read_back_as_the_rounded_values() {
                 "{l} is not a float literal"
             );
             assert_eq!(shader::literal64(y).parse::<f64>().unwrap(), y);
-            // f32 is the rounding of F, not of the f64 value — here they coincide or differ by
-            // the double rounding, never by more than an f32 ulp.
-            assert!(((y as f32) - x).abs() <= f32::EPSILON * x.abs());
+        }
+        // Bit for bit against F(n) typed in here from the closed forms and evaluated at 256 bits
+        // (rug rounds that once to f32 and once to f64): a constant one ulp off fails.
+        for (k, (x, y)) in rows.iter().enumerate() {
+            let f = factor_256(lobe, k as u32);
+            assert_eq!(x.to_bits(), f.to_f32().to_bits(), "{lobe} n = {k}: f32 {x}");
+            assert_eq!(y.to_bits(), f.to_f64().to_bits(), "{lobe} n = {k}: f64 {y}");
         }
     }
     assert_eq!(shader::literal32(1.0), "1.0");
@@ -158,4 +162,27 @@ fn the_command_line_prints_constants_and_rejects_bad_requests() {
     ]);
     assert_eq!(out.status.code(), Some(2));
     std::fs::remove_file(&file).unwrap();
+}
+
+/// F(n) for n ≥ 0 at 256 bits, from the formulas of docs/math.md, independently of the library.
+fn factor_256(lobe: Lobe, n: u32) -> rug::Float {
+    use rug::Float;
+    use rug::float::Constant;
+    let p = 256;
+    let pi = Float::with_val(p, Constant::Pi);
+    let nf = Float::with_val(p, n);
+    let exp2 = |e: &Float| Float::with_val(p, e.exp2_ref());
+    match lobe {
+        Lobe::Phong => Float::with_val(p, &nf + 1u32) / (pi * 2u32),
+        Lobe::PhongBrdf => Float::with_val(p, &nf + 2u32) / (pi * 2u32),
+        Lobe::BlinnPhongBrdf => {
+            let num = Float::with_val(p, &nf + 2u32) * Float::with_val(p, &nf + 4u32);
+            let den = (exp2(&(-Float::with_val(p, &nf / 2u32))) + &nf) * pi * 8u32;
+            num / den
+        }
+        Lobe::BlinnPhong => {
+            let e = exp2(&Float::with_val(p, -Float::with_val(p, &nf + 2u32) / 2u32));
+            Float::with_val(p, &nf + 2u32) / (Float::with_val(p, 1u32 - e) * pi * 8u32)
+        }
+    }
 }

@@ -197,8 +197,8 @@ fn lobe_page(
             Some(e) => {
                 let _ = writeln!(
                     s,
-                    "- overestimates (energy gain) by at most {:.6}% at n = {}",
-                    100.0 * e.rel,
+                    "- overestimates (energy gain) by at most {} at n = {}",
+                    super::studies::percent(e.rel, 7).trim_start_matches('+'),
                     e.at
                 );
             }
@@ -208,8 +208,8 @@ fn lobe_page(
             Some(e) => {
                 let _ = writeln!(
                     s,
-                    "- underestimates (energy loss) by at most {:.6}% at n = {}",
-                    -100.0 * e.rel,
+                    "- underestimates (energy loss) by at most {} at n = {}",
+                    super::studies::percent(-e.rel, 7).trim_start_matches('+'),
                     e.at
                 );
             }
@@ -222,11 +222,11 @@ fn lobe_page(
         for e in &an.table {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {:+.4}% |",
+                "| {} | {} | {} | {} |",
                 e.n,
                 e.exact,
                 e.approx,
-                100.0 * e.rel
+                super::studies::table_percent(e)
             );
         }
         s.push('\n');
@@ -691,8 +691,8 @@ pub fn latex_document() -> Result<Vec<super::bundle::File>> {
                 .as_ref()
                 .map_or("never overestimates".to_string(), |e| {
                     format!(
-                        "overestimates by at most {:.6}\\% at $n = {}$",
-                        100.0 * e.rel,
+                        "overestimates by at most {} at $n = {}$",
+                        super::studies::percent_latex(e.rel, 7),
                         e.at
                     )
                 });
@@ -701,8 +701,8 @@ pub fn latex_document() -> Result<Vec<super::bundle::File>> {
                 .as_ref()
                 .map_or("never underestimates".to_string(), |e| {
                     format!(
-                        "underestimates by at most {:.6}\\% at $n = {}$",
-                        -100.0 * e.rel,
+                        "underestimates by at most {} at $n = {}$",
+                        super::studies::percent_latex(-e.rel, 7),
                         e.at
                     )
                 });

@@ -11,6 +11,77 @@ use crate::study::approximations::Analysis;
 use crate::study::speed_accuracy::Point;
 use crate::study::stability::{RANGES, Row, Sample};
 
+/// A relative error r as a signed percentage to `sig` significant digits, in positional form
+/// from 10⁻³ % to 10⁶ % and as m·10ᵏ % outside: `+7.071%`, `+0.02441%`, `+4.764·10⁻⁵%`; exactly 0
+/// is `0%`. A real error never prints as `+0.0000%`.
+///
+/// ```
+/// use brdfnorm::report::studies::percent;
+/// assert_eq!(percent(0.0707107, 4), "+7.071%");
+/// assert_eq!(percent(-0.5, 4), "-50.00%");
+/// assert_eq!(percent(4.7642e-7, 2), "+4.8·10⁻⁵%");
+/// assert_eq!(percent(0.0, 4), "0%");
+/// ```
+pub fn percent(r: f64, sig: usize) -> String {
+    if r == 0.0 {
+        return "0%".into();
+    }
+    let (mantissa, exp) = scientific(100.0 * r, sig);
+    if (-3..6).contains(&exp) {
+        let decimals = (sig as i32 - 1 - exp).max(0) as usize;
+        format!("{:+.decimals$}%", 100.0 * r)
+    } else {
+        format!("{mantissa}·10{}%", superscript(exp))
+    }
+}
+
+/// [`percent`] for LaTeX text: `$+4.764\cdot 10^{-5}$\%`.
+pub fn percent_latex(r: f64, sig: usize) -> String {
+    if r == 0.0 {
+        return "0\\%".into();
+    }
+    let (mantissa, exp) = scientific(100.0 * r, sig);
+    if (-3..6).contains(&exp) {
+        let decimals = (sig as i32 - 1 - exp).max(0) as usize;
+        format!("${:+.decimals$}$\\%", 100.0 * r)
+    } else {
+        format!("${mantissa}\\cdot 10^{{{exp}}}$\\%")
+    }
+}
+
+/// v rounded to `sig` significant digits as (signed mantissa text, decimal exponent), by Rust's
+/// own correctly rounded `{:e}` formatting (so 9.9996 at 4 digits becomes 1.000·10¹).
+fn scientific(v: f64, sig: usize) -> (String, i32) {
+    let s = format!("{:+.*e}", sig.max(1) - 1, v);
+    let (m, e) = s.split_once('e').expect("{:e} has an exponent");
+    (
+        m.to_string(),
+        e.parse().expect("{:e} exponent is an integer"),
+    )
+}
+
+fn superscript(e: i32) -> String {
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let mut s = String::new();
+    if e < 0 {
+        s.push('⁻');
+    }
+    for c in e.unsigned_abs().to_string().chars() {
+        s.push(DIGITS[c.to_digit(10).expect("a digit") as usize]);
+    }
+    s
+}
+
+/// An entry's error, or the resolution it is below (never a false `0%`).
+pub fn table_percent(e: &crate::study::approximations::Entry) -> String {
+    if e.resolved {
+        percent(e.rel, 4)
+    } else {
+        // EXACT_BELOW = 10⁻⁵⁵ relative is 10⁻⁵³ %.
+        "|r| < 10⁻⁵³%".into()
+    }
+}
+
 /// The approximation error table as text.
 pub fn approximations_text(analyses: &[Analysis]) -> String {
     let mut s = String::new();
@@ -19,16 +90,16 @@ pub fn approximations_text(analyses: &[Analysis]) -> String {
         s.push_str(&format!("{} ≈ {} — {}\n", a.lobe, a.formula, a.source));
         match &an.over {
             Some(e) => s.push_str(&format!(
-                "  overestimates (energy gain): at most {:+.6}% at n = {}\n",
-                100.0 * e.rel,
+                "  overestimates (energy gain): at most {} at n = {}\n",
+                percent(e.rel, 7),
                 e.at
             )),
             None => s.push_str("  never overestimates\n"),
         }
         match &an.under {
             Some(e) => s.push_str(&format!(
-                "  underestimates (energy loss): at most {:+.6}% at n = {}\n",
-                100.0 * e.rel,
+                "  underestimates (energy loss): at most {} at n = {}\n",
+                percent(e.rel, 7),
                 e.at
             )),
             None => s.push_str("  never underestimates\n"),
@@ -38,16 +109,16 @@ pub fn approximations_text(analyses: &[Analysis]) -> String {
             s.push_str(&format!("  exact at n = {}\n", list.join(", ")));
         }
         s.push_str(&format!(
-            "  {:>6}  {:>14}  {:>14}  {:>11}\n",
+            "  {:>6}  {:>14}  {:>14}  {:>14}\n",
             "n", "exact F(n)", "approx", "rel. error"
         ));
         for e in &an.table {
             s.push_str(&format!(
-                "  {:>6}  {:>14}  {:>14}  {:>+10.4}%\n",
+                "  {:>6}  {:>14}  {:>14}  {:>14}\n",
                 e.n,
                 e.exact,
                 e.approx,
-                100.0 * e.rel
+                table_percent(e)
             ));
         }
         s.push('\n');
@@ -260,11 +331,10 @@ pub fn errors_at_text(lobe: Lobe, rows: &[crate::study::approximations::ErrorAt]
         "n", "approximation", "exact F(n)", "A(n)", "r(n)"
     );
     for r in rows {
-        let pct = 100.0 * r.rel;
-        let rel = if pct == 0.0 || pct.abs() >= 1e-3 {
-            format!("{pct:+.4}%")
+        let rel = if r.resolved {
+            percent(r.rel, 4)
         } else {
-            format!("{pct:+.3e}%")
+            "|r| < 10⁻⁵³%".into()
         };
         let _ = writeln!(
             s,

@@ -22,6 +22,9 @@ use crate::lobe::float::factor_approx;
 
 const P: u32 = 200;
 
+/// |r| below this is the 200-bit evaluation's rounding, not an error of the approximation.
+pub const EXACT_BELOW: f64 = 1e-55;
+
 /// An approximation of F(n) for one lobe.
 #[derive(Clone, Debug, Serialize)]
 pub struct Approximation {
@@ -124,6 +127,9 @@ pub struct Entry {
     pub approx: String,
     /// r(n).
     pub rel: f64,
+    /// Whether |r(n)| is above the 200-bit evaluation's resolution ([`EXACT_BELOW`]); when not,
+    /// `rel` is noise and the report says "below 10⁻⁵⁵" rather than a number.
+    pub resolved: bool,
 }
 
 /// What the analysis finds.
@@ -219,7 +225,7 @@ pub fn analyze(a: &Approximation) -> Result<Analysis> {
     let exact_at: Vec<f64> = ns
         .iter()
         .zip(&rs)
-        .filter(|(n, r)| **n <= 40.0 && r.abs() < 1e-55)
+        .filter(|(n, r)| **n <= 40.0 && r.abs() < EXACT_BELOW)
         .map(|(n, _)| *n)
         .collect();
     let extreme = |s: i32| -> Result<Option<Extreme>> {
@@ -228,7 +234,9 @@ pub fn analyze(a: &Approximation) -> Result<Analysis> {
             .enumerate()
             .max_by(|x, y| (x.1 * f64::from(s)).total_cmp(&(y.1 * f64::from(s))))
             .expect("non-empty grid");
-        if best * f64::from(s) <= 1e-40 {
+        // The sign of r at 200 bits, beyond its rounding (the threshold of `exact_at`), decides
+        // whether the approximation ever errs this way — not a rounded percentage.
+        if best * f64::from(s) <= EXACT_BELOW {
             return Ok(None);
         }
         let lo = ns[i.saturating_sub(1)];
@@ -255,11 +263,13 @@ pub fn analyze(a: &Approximation) -> Result<Analysis> {
         let n = Float::with_val(P, k);
         let f = factor_approx(a.lobe, &Rational::from(k), P)?;
         let approx = (a.eval)(&n);
+        let r = rel(a, &n)?.to_f64();
         table.push(Entry {
             n: k,
             exact: ten_digits(f.value()),
             approx: ten_digits(&approx),
-            rel: rel(a, &n)?.to_f64(),
+            rel: r,
+            resolved: r.abs() >= EXACT_BELOW,
         });
     }
     Ok(Analysis {
@@ -288,6 +298,8 @@ pub struct ErrorAt {
     pub approx: String,
     /// r(n) = A(n)/F(n) − 1 (signed; 0.075 is a 7.5% overestimate).
     pub rel: f64,
+    /// Whether |r(n)| is above the 200-bit resolution [`EXACT_BELOW`].
+    pub resolved: bool,
 }
 
 /// Every approximation of `lobe` at each exponent of `ns` (those below an approximation's first
@@ -302,7 +314,7 @@ pub struct ErrorAt {
 /// let r = errors_at(Lobe::BlinnPhongBrdf, &[Exponent::from_integer(0)]).unwrap();
 /// assert_eq!(r[0].formula, "(n+8)/(8π)");
 /// assert_eq!(r[0].exact, "0.3183098862");
-/// assert!(r[0].rel.abs() < 1e-50);
+/// assert!(r[0].rel.abs() < 1e-50 && !r[0].resolved);
 /// ```
 pub fn errors_at(lobe: Lobe, ns: &[crate::lobe::Exponent]) -> Result<Vec<ErrorAt>> {
     let mut out = Vec::new();
@@ -314,12 +326,14 @@ pub fn errors_at(lobe: Lobe, ns: &[crate::lobe::Exponent]) -> Result<Vec<ErrorAt
             if x < a.from {
                 continue;
             }
+            let r = rel(&a, &x)?.to_f64();
             out.push(ErrorAt {
                 formula: a.formula,
                 n: n.to_string(),
                 exact: exact.clone(),
                 approx: ten_digits(&(a.eval)(&x)),
-                rel: rel(&a, &x)?.to_f64(),
+                rel: r,
+                resolved: r.abs() >= EXACT_BELOW,
             });
         }
     }
