@@ -9,7 +9,9 @@
 //! elementary —
 //! ∫(a cos φ + b) dφ = 2a sin φ₀ + 2bφ₀ and ∫(a cos φ + b)² dφ = a²(φ₀ + sin φ₀ cos φ₀) +
 //! 4ab sin φ₀ + 2b²φ₀ — so E = ∫ uⁿ G(u) du: on [u_hi, 1] G is a polynomial in u (closed form),
-//! on [u_lo, u_hi] tanh–sinh (G has square-root behaviour at both ends, which it absorbs).
+//! on [u_lo, u_hi] G has square-root behaviour at both ends, which the substitution
+//! 2u² − 1 = −sin α·cos θ removes (see [`h_frame`]), leaving an analytic integrand on [0, π] for
+//! adaptive Gauss–Legendre panels.
 //! At α = 0 this is Derivation 2 of docs/math.md: G = 8π(2u³ − u) on [1/√2, 1].
 //!
 //! **Over V** (computation (b)): the double integral in θ_V, φ_V with nested tanh–sinh, θ split

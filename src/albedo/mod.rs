@@ -1,20 +1,23 @@
 //! Directional energy: E(α) = ∫_Ω lobe(L, V)·w(V) dω_V for light at polar angle α, with
 //! w = cos θ_V for the BRDF lobes and 1 otherwise; E(0) is the E(n) of docs/math.md.
 //!
-//! Each lobe has two independent computations, both at any precision:
+//! Each lobe has a default route (a), in milliseconds, and an independent second one (b) for
+//! `--cross-check` and the tests, both at any precision (docs/math.md, § Directional energy):
 //!
-//! - **Phong lobes**, R the mirror of L: (a) for integer n ≥ 0 the closed form of
-//!   [`phong::closed`] — axial moments of the lune {N·V ≥ 0, R·V ≥ 0} by a recurrence from the
-//!   divergence theorem on the sphere; (b) for any n, the integral in the frame of R with the
-//!   azimuth done analytically (an arccos), [`phong::r_frame`].
-//! - **Blinn–Phong lobes**: (a) the integral over the half vector H with the azimuth done
-//!   analytically — a closed-form part where the whole azimuth circle maps into the upper
-//!   hemisphere and a 1-D tanh–sinh part where the horizon clips it, [`blinn::h_frame`];
-//!   (b) the plain double integral over V, tanh–sinh in θ_V split at the peak θ_V = α and in φ,
+//! - **Phong lobes**, R the mirror of L: (a) for integer n ≥ 0 the recurrence of
+//!   [`phong::closed`] (axial moments of the lune {N·V ≥ 0, R·V ≥ 0} from the divergence theorem
+//!   on the sphere), for other real n Mallett and Yuksel's closed form [`phong::mallett_yuksel`];
+//!   (b) the other of the two closed forms for integer n, the integral in R's frame
+//!   ([`phong::r_frame`]) otherwise.
+//! - **Blinn–Phong lobes**: (a) the integral over the half vector with the azimuth done
+//!   analytically, the clipped band made analytic in θ and integrated by adaptive Gauss–Legendre
+//!   panels, [`blinn::h_frame`]; (b) the plain double integral over V by nested tanh–sinh,
 //!   [`blinn::v_frame`].
 //!
-//! [`both`] runs both, takes |a − b| plus their own claims as the error bound; [`table`] rounds
-//! to D digits only when that bound decides every digit (Ziv's loop on the precision).
+//! [`single`] gives (a) with its claim and [`both`] counts |a − b| in the bound; [`table`] rounds
+//! to D digits when the bound decides every digit (Ziv's loop raises the precision until it
+//! does). Scans and charts use [`energy_scan`], which resolves 10⁻¹² and prints no digit;
+//! [`compensation`] tabulates 1/E(α) for renderers.
 
 pub mod blinn;
 pub mod compensation;
