@@ -193,10 +193,19 @@ pub fn table(
         if !(0.0..90.0).contains(&deg) {
             return Err(Error::AngleOutOfRange(deg));
         }
+        // Both Ziv loops ask for E(α) at the same precisions: computed once per precision.
+        let computed = std::cell::RefCell::new(std::collections::HashMap::<u32, Approx>::new());
+        let energy = |p: u32| -> Result<Approx> {
+            if let Some(a) = computed.borrow().get(&p) {
+                return Ok(a.clone());
+            }
+            let a = value(&Float::with_val(p, n), &radians(deg, p + ALPHA_GUARD))?;
+            computed.borrow_mut().insert(p, a.clone());
+            Ok(a)
+        };
         let mut agreement = None;
         let e = round_to_digits::<Error>(digits, 8, |p| {
-            let nf = Float::with_val(p, n);
-            let a = value(&nf, &radians(deg, p + ALPHA_GUARD))?;
+            let a = energy(p)?;
             if route == Route::CrossCheck {
                 let gap = (a.ulps().max(1.0).log2() - f64::from(p)) * std::f64::consts::LOG10_2;
                 agreement = Some(-gap);
@@ -204,11 +213,9 @@ pub fn table(
             Ok(a)
         })?;
         let r = round_to_digits::<Error>(digits, 8, |p| {
-            let nf = Float::with_val(p, n);
-            let a = value(&nf, &radians(deg, p + ALPHA_GUARD))?;
             // E(0) is closed form on every route.
-            let e0 = single(lobe, &nf, &Float::with_val(p, 0))?;
-            Ok(a.div(&e0))
+            let e0 = single(lobe, &Float::with_val(p, n), &Float::with_val(p, 0))?;
+            Ok(energy(p)?.div(&e0))
         })?;
         rows.push(Row {
             alpha_deg: deg,

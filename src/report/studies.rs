@@ -23,29 +23,52 @@ use crate::study::stability::{RANGES, Row, Sample};
 /// assert_eq!(percent(0.0, 4), "0%");
 /// ```
 pub fn percent(r: f64, sig: usize) -> String {
-    if r == 0.0 {
-        return "0%".into();
-    }
-    let (mantissa, exp) = scientific(100.0 * r, sig);
-    if (-3..6).contains(&exp) {
-        let decimals = (sig as i32 - 1 - exp).max(0) as usize;
-        format!("{:+.decimals$}%", 100.0 * r)
-    } else {
-        format!("{mantissa}·10{}%", superscript(exp))
+    match percent_parts(r, sig) {
+        None => "0%".into(),
+        Some(Percent::Positional(v)) => format!("{v}%"),
+        Some(Percent::Scientific(m, e)) => format!("{m}·10{}%", superscript(e)),
     }
 }
 
 /// [`percent`] for LaTeX text: `$+4.764\cdot 10^{-5}$\%`.
 pub fn percent_latex(r: f64, sig: usize) -> String {
+    match percent_parts(r, sig) {
+        None => "0\\%".into(),
+        Some(Percent::Positional(v)) => format!("${v}$\\%"),
+        Some(Percent::Scientific(m, e)) => format!("${m}\\cdot 10^{{{e}}}$\\%"),
+    }
+}
+
+/// A percentage as [`percent`] and [`percent_latex`] write it, before the notation.
+enum Percent {
+    /// `+7.071`.
+    Positional(String),
+    /// Mantissa and decimal exponent: `+4.764`, −5.
+    Scientific(String, i32),
+}
+
+/// 100·r to `sig` significant digits, positional from 10⁻³ to 10⁶; `None` for exactly 0.
+fn percent_parts(r: f64, sig: usize) -> Option<Percent> {
     if r == 0.0 {
-        return "0\\%".into();
+        return None;
     }
     let (mantissa, exp) = scientific(100.0 * r, sig);
-    if (-3..6).contains(&exp) {
+    Some(if (-3..6).contains(&exp) {
         let decimals = (sig as i32 - 1 - exp).max(0) as usize;
-        format!("${:+.decimals$}$\\%", 100.0 * r)
+        Percent::Positional(format!("{:+.decimals$}", 100.0 * r))
     } else {
-        format!("${mantissa}\\cdot 10^{{{exp}}}$\\%")
+        Percent::Scientific(mantissa, exp)
+    })
+}
+
+/// A relative error that is resolved at 200 bits as [`percent`], otherwise the resolution it is
+/// below (never a false `0%`).
+fn resolved_percent(rel: f64, resolved: bool) -> String {
+    if resolved {
+        percent(rel, 4)
+    } else {
+        // EXACT_BELOW = 10⁻⁵⁵ relative is 10⁻⁵³ %.
+        "|r| < 10⁻⁵³%".into()
     }
 }
 
@@ -74,12 +97,7 @@ fn superscript(e: i32) -> String {
 
 /// An entry's error, or the resolution it is below (never a false `0%`).
 pub fn table_percent(e: &crate::study::approximations::Entry) -> String {
-    if e.resolved {
-        percent(e.rel, 4)
-    } else {
-        // EXACT_BELOW = 10⁻⁵⁵ relative is 10⁻⁵³ %.
-        "|r| < 10⁻⁵³%".into()
-    }
+    resolved_percent(e.rel, e.resolved)
 }
 
 /// The approximation error table as text.
@@ -331,11 +349,7 @@ pub fn errors_at_text(lobe: Lobe, rows: &[crate::study::approximations::ErrorAt]
         "n", "approximation", "exact F(n)", "A(n)", "r(n)"
     );
     for r in rows {
-        let rel = if r.resolved {
-            percent(r.rel, 4)
-        } else {
-            "|r| < 10⁻⁵³%".into()
-        };
+        let rel = resolved_percent(r.rel, r.resolved);
         let _ = writeln!(
             s,
             "{:>10}  {:<16}  {:>14}  {:>14}  {rel:>11}",
