@@ -13,6 +13,7 @@ use std::process::Command;
 
 /// Files whose declared verdict the checker gives today (a ratchet: add, never remove).
 const GETS_ITS_VERDICT: &[&str] = &[
+    "cgse-cosine-weighted-cone.md",
     "flinhong-solid-angle.md",
     "games101-notes-solid-angle.md",
     "hanetakachou-lpv-zonal-harmonics.md",
@@ -20,13 +21,20 @@ const GETS_ITS_VERDICT: &[&str] = &[
     "pastel-lambertian-brdf-comment.deriv",
     "patricklbell-lambertian-annex-escaped.md",
     "patricklbell-lambertian-annex.md",
+    "phaustin-flux-from-radiance.md",
     "phaustin-flux-schwartzchild.md",
+    "rtroyl-v4-one-dimensional-mc.md",
+    "rtroyl-v4-pdf-normalization.md",
+    "rtroyl-v4-random-directions.md",
     "sakibsaikia-lambertian-brdf-draft.md",
     "scratchapixel-diffuse-lambertian.md",
+    "scratchapixel-gi-uniform-hemisphere.md",
     "scratchapixel-perlin-sphere-sampling.md",
     "sibaku-beckmann-distribution.md",
+    "sibaku-power-cosine-sector.md",
     "sibaku-uniform-hemisphere.md",
     "tomasi-01a-flux.md",
+    "tomasi-10a-phong-distribution.md",
     "tomasi-10a-uniform-hemisphere.md",
 ];
 

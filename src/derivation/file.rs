@@ -60,6 +60,9 @@ pub struct Claim {
     pub continues: bool,
     /// The argument of a function the claim defines (`p(θ) = …`: θ), if it defines one.
     pub param: Option<String>,
+    /// How many expressions the chain was written with, read or not: a lone value (`C = 3/8`)
+    /// has one, a derivation whose first rows were not read has more than it has lines.
+    pub rows: usize,
 }
 
 /// How many display blocks a document has, and what became of them.
@@ -317,6 +320,9 @@ pub fn parse_document(
     let mut unread: Vec<Unread> = Vec::new();
     let mut measures: Vec<Unread> = Vec::new();
     let mut block_open = false;
+    // A display that is a lone expression (`\int_\omega \cos^3\theta\,dA`), waiting for a
+    // display right below it that continues it (`= \int_0^{2\pi} …`): the chain's first line.
+    let mut lone: Option<Span> = None;
     // Per display block: whether something in it was not read, whether it holds a claim.
     let mut blocks: Vec<(bool, bool)> = Vec::new();
     let unread_at = |(line, column): (usize, usize), reason: String| Unread {
@@ -379,6 +385,10 @@ pub fn parse_document(
                     tail.pos.extend(p.pos);
                     continue;
                 }
+                if row.display && si == 0 {
+                    lone = Some(p);
+                    continue;
+                }
                 if !row.display {
                     unread.push(unread_at(
                         p.start(),
@@ -395,11 +405,28 @@ pub fn parse_document(
                 measures.push(unread_at(pieces[0].start(), m));
                 continue;
             }
-            let first = pieces.remove(0);
+            let mut first = pieces.remove(0);
             let mut rels = st.relations;
-            let head = if first.is_blank() {
+            let below = |l: &Span| {
+                let end = l.pos.last().map_or(0, |p| p.0);
+                let start = row
+                    .chars
+                    .iter()
+                    .position(|c| !c.is_whitespace() && *c != '&')
+                    .map_or(0, |k| row.pos[k].0);
+                start > end && start <= end + 2
+            };
+            let head = if first.is_blank()
+                && si == 0
+                && let Some(l) = lone.take_if(|l| below(l))
+            {
+                first = l;
+                Head::Anonymous
+            } else if first.is_blank() {
+                lone = None;
                 Head::Continue
             } else {
+                lone = None;
                 match claim_name(&first, row.latex) {
                     Some((name, param)) if rels[0].kind == Relation::Equal => {
                         Head::Named(name, param)
@@ -493,9 +520,10 @@ pub fn parse_document(
             }
         }
     }
-    let mut functions: std::collections::BTreeMap<String, (String, Ast)> = Default::default();
+    let mut functions: std::collections::BTreeMap<String, Vec<(String, Ast)>> = Default::default();
     let mut claims: Vec<Claim> = Vec::new();
     for chain in chains {
+        let rows = chain.pieces.len();
         let mut lines = Vec::new();
         // Whether a relation that is not an equality stands between the last line read and the
         // next (an unread line in between keeps the claim only if every relation was `=`).
@@ -557,7 +585,9 @@ pub fn parse_document(
                     && let Some(first) = lines.first()
                 {
                     // The most recent definition is the one a later use means.
-                    functions.insert(name.clone(), (v.clone(), first.ast.clone()));
+                    let defs = functions.entry(name.clone()).or_default();
+                    defs.retain(|(p, _)| p != v);
+                    defs.push((v.clone(), first.ast.clone()));
                 }
                 // p(ω) and p(θ) are two functions (the same letter for two densities, as texts
                 // write them); E(n) is E.
@@ -572,6 +602,7 @@ pub fn parse_document(
                     domain: chain.domain,
                     continues,
                     param,
+                    rows,
                 });
             }
             Head::Anonymous => claims.push(Claim {
@@ -580,9 +611,13 @@ pub fn parse_document(
                 domain: chain.domain,
                 continues: false,
                 param: None,
+                rows,
             }),
             Head::Continue => match claims.last_mut() {
-                Some(c) => c.lines.extend(lines),
+                Some(c) => {
+                    c.rows += rows;
+                    c.lines.extend(lines);
+                }
                 None => {
                     unread.push(unread_at(
                         chain.at,

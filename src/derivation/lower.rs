@@ -712,7 +712,12 @@ fn eval(
                 None => {
                     let mut free = Vec::new();
                     free_vars(body, &Names::new(), &mut free);
-                    free.retain(|v| !defs.contains_key(v) && !env.iter().any(|(k, _)| k == v));
+                    free.retain(|v| !defs.contains_key(v));
+                    // A variable the line also uses outside (the θ of `[−cos θ]_0^θ`, an outer
+                    // variable here) is the bracket's only when it is the body's only one.
+                    if free.len() > 1 {
+                        free.retain(|v| !env.iter().any(|(k, _)| k == v));
+                    }
                     match free.as_slice() {
                         [v] => v.clone(),
                         [] => return Ok(Float::with_val(prec, 0)),

@@ -130,9 +130,12 @@ pub struct Dialect {
     /// Words the document uses as names (`\mathit{BRDF}`, `Area = …`): a run of letters in LaTeX
     /// that spells one is that name, not a product of letters.
     pub words: std::collections::BTreeSet<String>,
-    /// Functions the document defines with an argument (`p(θ) = …`): the parameter and the body.
-    /// A use `p(x)` is the body with the parameter replaced by x.
-    pub functions: std::collections::BTreeMap<String, (String, Ast)>,
+    /// Functions the document defines with an argument (`p(θ) = …`): for each letter, its
+    /// definitions by parameter, the most recent last. A use `p(x)` is the body with the
+    /// parameter replaced by x; texts write one letter for several densities and tell them
+    /// apart by the argument's letter (`p(θ)`, `p(φ)`), so a use whose argument is a parameter's
+    /// letter means that definition, any other the most recent.
+    pub functions: std::collections::BTreeMap<String, Vec<(String, Ast)>>,
 }
 
 struct Parser {
@@ -143,7 +146,7 @@ struct Parser {
     /// Open `\left.` evaluations: inside one, `|_a^b` closes it instead of acting postfix.
     open_evals: usize,
     claims: std::collections::BTreeSet<String>,
-    functions: std::collections::BTreeMap<String, (String, Ast)>,
+    functions: std::collections::BTreeMap<String, Vec<(String, Ast)>>,
 }
 
 type PResult = Result<Ast, ParseError>;
@@ -702,7 +705,13 @@ impl Parser {
                         self.bump();
                         let arg = self.expr()?;
                         self.expect(')')?;
-                        let (param, body) = &self.functions[&s];
+                        let defs = &self.functions[&s];
+                        let (param, body) = match &arg {
+                            Ast::Var(v) => defs.iter().find(|(p, _)| p == v),
+                            _ => None,
+                        }
+                        .or(defs.last())
+                        .expect("a defined function has a definition");
                         Ok(subst_var(body, param, &arg))
                     }
                     _ => {
@@ -972,6 +981,32 @@ impl Parser {
             let body = self.expr()?;
             match self.bump() {
                 Tok::Ident(d) if is_solid_angle(&d) => (body, d),
+                // `∫_{H²} f sin θ dθ dφ`: the hemisphere in its angles, the measure written out;
+                // θ over [0, π/2] and φ over [0, 2π], in either order.
+                Tok::Ident(d1) if d1 == "dθ" || d1 == "dφ" => {
+                    let other = if d1 == "dθ" { "dφ" } else { "dθ" };
+                    if !matches!(self.peek(), Tok::Ident(d2) if d2 == other) {
+                        self.back();
+                        return Err(self.err(&format!(
+                            "'{other}' after '{d1}' (over the hemisphere both angles are integrated)"
+                        )));
+                    }
+                    self.bump();
+                    let two = || Box::new(Ast::Num(Rational::from(2)));
+                    let zero = || Box::new(Ast::Num(Rational::from(0)));
+                    let inner = Ast::Int {
+                        body: Box::new(body),
+                        var: "θ".into(),
+                        lo: zero(),
+                        hi: Box::new(Ast::Div(Box::new(Ast::Pi), two())),
+                    };
+                    return Ok(Ast::Int {
+                        body: Box::new(inner),
+                        var: "φ".into(),
+                        lo: zero(),
+                        hi: Box::new(Ast::Mul(two(), Box::new(Ast::Pi))),
+                    });
+                }
                 _ => {
                     self.back();
                     return Err(self.err("'dω' closing the hemisphere integral"));

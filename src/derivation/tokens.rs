@@ -322,7 +322,25 @@ impl Lexer<'_> {
         self.word_text(&w, col)
     }
 
+    /// Whether the text just read is a whole subscript: after `_`, or between `_{` and `}`.
+    fn at_label(&self) -> bool {
+        let n = self.out.len();
+        match (
+            n.checked_sub(2).map(|k| &self.out[k].0),
+            self.out.last().map(|t| &t.0),
+        ) {
+            (Some(Tok::Sym('_')), Some(Tok::Sym('{'))) => self.peek() == Some('}'),
+            (_, Some(Tok::Sym('_'))) => true,
+            _ => false,
+        }
+    }
+
     fn word_text(&mut self, w: &str, col: usize) -> Result<(), ParseError> {
+        // A word written as a whole subscript is a label (θ_{max}, L_{in}), not a function.
+        if self.at_label() && lookalike(w).is_some() {
+            self.push(Tok::Ident(w.to_string()), col);
+            return Ok(());
+        }
         if let Some(l) = lookalike(w) {
             return Err(err(
                 col,
@@ -529,6 +547,11 @@ impl Lexer<'_> {
         // `\operatorname*`, `\tag*`, `\hspace*`: the star changes layout only.
         if self.peek() == Some('*') {
             self.i += 1;
+        }
+        // θ_{\max}: an operator's name as a whole subscript is the label "max".
+        if self.at_label() && lookalike(&name).is_some() {
+            self.push(Tok::Ident(name), col);
+            return Ok(());
         }
         let Some(cmd) = lookup(&name) else {
             return Err(err(
@@ -1031,6 +1054,8 @@ fn one_token(sub: &str) -> bool {
         Ok([(Tok::Ident(s), _), (Tok::End, _)]) if s == sub && !is_differential(s)
             && !FUNCTIONS.contains(&s.as_str())
     ) || (!sub.is_empty() && sub.chars().all(|c| c.is_ascii_digit()))
+        // θ_max: a word that is a function's name elsewhere reads back as a label after `_`.
+        || (lookalike(sub).is_some() && sub.chars().all(|c| c.is_ascii_alphabetic()))
 }
 
 /// Whether a name is a differential: d and a one-letter variable, perhaps subscripted (`dx`,

@@ -8,7 +8,7 @@
 //! decide is reported as such, with the reason, and fails the file. After a false step, later
 //! lines are compared with the last line that held, so one mistake is reported once.
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use rand::{Rng, SeedableRng};
 use rayon::prelude::*;
@@ -18,7 +18,7 @@ use serde::Serialize;
 use super::Rule;
 use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values_with};
 use super::domain::Domain;
-use super::file::{DerivFile, Line};
+use super::file::{Claim, DerivFile, Line};
 use super::lower::{EvalError, LimitExceeded, Names, check_limits, eval_numeric, lower, magnitude};
 use super::parser::Ast;
 use super::parser::subst_var;
@@ -315,6 +315,10 @@ struct Flat<'a> {
     /// Index of the line it is compared with (None: a definition).
     prev: Option<usize>,
     cfg: usize,
+    /// Whether its claim was written as one expression (`C = 3/8`), read or not.
+    lone: bool,
+    /// Whether it states its name's value again after other claims (see [`Start::Restates`]).
+    restates: bool,
 }
 
 /// Checks every line of a parsed file.
@@ -324,7 +328,21 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
     let mut cfgs: Vec<CheckConfig> = Vec::new();
     let mut flat: Vec<Flat> = Vec::new();
     let mut last_of: HashMap<&str, usize> = HashMap::new();
-    for c in &f.claims {
+    let start = starts(&f.claims);
+    let anew: Vec<bool> = start.iter().map(|s| *s != Start::Resumes).collect();
+    // The claim each flat line belongs to, and the claim a continuation resumes.
+    let mut claim_of: Vec<usize> = Vec::new();
+    let mut home: Vec<usize> = Vec::with_capacity(f.claims.len());
+    let mut last_claim: HashMap<&str, usize> = HashMap::new();
+    for (ci, c) in f.claims.iter().enumerate() {
+        home.push(if anew[ci] {
+            ci
+        } else {
+            last_claim.get(c.name.as_str()).map_or(ci, |&h| home[h])
+        });
+        last_claim.insert(&c.name, ci);
+    }
+    for (ci, c) in f.claims.iter().enumerate() {
         let k = match domains.iter().position(|d| *d == c.domain) {
             Some(k) => k,
             None => {
@@ -333,10 +351,14 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                 domains.len() - 1
             }
         };
+        let lead = leading_alias(c, &f.claims);
         for (i, l) in c.lines.iter().enumerate() {
-            let prev = if i > 0 {
+            let prev = if i == lead && lead > 0 {
+                // `F₂ = F* = ∫ …`: F* is a second name, and the integral the definition.
+                None
+            } else if i > 0 {
                 Some(flat.len() - 1)
-            } else if c.continues {
+            } else if start[ci] != Start::New {
                 last_of.get(c.name.as_str()).copied()
             } else {
                 None
@@ -346,62 +368,74 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                 line: l,
                 prev,
                 cfg: k,
+                lone: c.rows == 1,
+                restates: i == 0 && start[ci] == Start::Restates,
             });
+            claim_of.push(ci);
         }
         last_of.insert(&c.name, flat.len() - 1);
     }
     let prec = cfgs.first().map_or(200, CheckConfig::precision);
-    // Names: each claim's first expression, lowered where it fits the class.
-    let mut defs: HashMap<String, Ast> = f
-        .claims
-        .iter()
-        .filter(|c| !c.continues)
-        .map(|c| (c.name.clone(), c.lines[0].ast.clone()))
-        .collect();
-    // Names that refer to themselves through others (r₁ = ∫_0^φ …, then φ = 2π r₁: a change of
-    // variable stated both ways) stand for no value: they are variables, sampled like one.
-    let cyclic: Vec<String> = defs
-        .keys()
-        .filter(|k| refers_to_itself(k, &defs))
-        .cloned()
-        .collect();
-    // A letter that is an integration variable somewhere in the document is a variable there, and
-    // a line `x = …` elsewhere is a substitution, not a value for every x.
-    let mut bound = BTreeSet::new();
-    for c in &f.claims {
-        for l in &c.lines {
-            integration_variables(&l.ast, &mut bound);
+    // Names: each claim's first expression, lowered where it fits the class. A name defined
+    // more than once (r₂ for one density, then for another) means, at each chain, the
+    // definition in force there (`in_force`); each distinct choice is a scope of its own.
+    let mut versions: HashMap<&str, Vec<usize>> = HashMap::new();
+    for (ci, c) in f.claims.iter().enumerate() {
+        if anew[ci] {
+            versions.entry(&c.name).or_default().push(ci);
         }
     }
-    for k in cyclic.iter().chain(bound.iter()) {
-        defs.remove(k);
-    }
-    let mut names = Names::new();
-    loop {
-        let before = names.len();
-        for c in f
-            .claims
+    let mut scope_keys: Vec<Vec<(&str, (usize, bool))>> = Vec::new();
+    let mut scope_of_claim: Vec<usize> = Vec::with_capacity(f.claims.len());
+    for &h in &home {
+        let mut key: Vec<(&str, (usize, bool))> = versions
             .iter()
-            .filter(|c| !c.continues && defs.contains_key(&c.name))
-        {
-            if names.contains_key(&c.name) {
-                continue;
+            .map(|(name, vs)| (*name, in_force(&f.claims, name, vs, h)))
+            .collect();
+        key.sort_unstable();
+        let s = match scope_keys.iter().position(|k| *k == key) {
+            Some(s) => s,
+            None => {
+                scope_keys.push(key);
+                scope_keys.len() - 1
             }
-            if let Ok(e) = lower(&c.lines[0].ast, &names) {
-                names.insert(c.name.clone(), e);
-            }
-        }
-        if names.len() == before {
-            break;
-        }
+        };
+        scope_of_claim.push(s);
     }
+    if scope_keys.is_empty() {
+        scope_keys.push(Vec::new());
+    }
+    let scopes: Vec<(HashMap<String, Ast>, Names)> =
+        scope_keys.iter().map(|key| scope(f, key)).collect();
+    let scope_of = |k: usize| scope_of_claim.get(claim_of[k]).copied().unwrap_or(0);
+    // Per scope, the names defined more than once whose value there is the one stated last
+    // before (not one that solves the scope's equations): a relation in one may mean a case the
+    // text did not write down.
+    let redefined: Vec<BTreeMap<&str, Vec<usize>>> = scope_keys
+        .iter()
+        .map(|key| {
+            versions
+                .iter()
+                .filter(|(name, vs)| {
+                    vs.len() > 1 && !key.iter().any(|(n, (_, solved))| n == *name && *solved)
+                })
+                .map(|(name, vs)| {
+                    (
+                        *name,
+                        vs.iter().map(|&v| f.claims[v].lines[0].line).collect(),
+                    )
+                })
+                .collect()
+        })
+        .collect();
     let limits: Vec<Result<(), LimitExceeded>> =
         flat.iter().map(|x| check_limits(&x.line.ast)).collect();
     let lowered: Vec<Result<crate::symbolic::Expr, Unlowered>> = flat
         .iter()
         .zip(&limits)
-        .map(|(x, lim)| match lim {
-            Ok(()) => lower(&x.line.ast, &names).map_err(Unlowered::OutOfClass),
+        .enumerate()
+        .map(|(k, (x, lim))| match lim {
+            Ok(()) => lower(&x.line.ast, &scopes[scope_of(k)].1).map_err(Unlowered::OutOfClass),
             Err(m) => Err(Unlowered::Limit(m.clone())),
         })
         .collect();
@@ -450,7 +484,8 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                     relation: x.line.relation.symbol.clone(),
                 }
             }
-            Some(p) if matches!(&x.line.ast, Ast::Var(v) if v != "n" && !defs.contains_key(v)) => {
+            Some(p) if matches!(&x.line.ast, Ast::Var(v) if v != "n" && !scopes[scope_of(k)].0.contains_key(v)) =>
+            {
                 // A fresh name for the value: nothing to compare; the next line skips it.
                 anchor_of.push(
                     if lines[p].verdict.holds()
@@ -489,7 +524,8 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                     &cfgs[x.cfg],
                     &domains[x.cfg],
                     prec,
-                    &defs,
+                    &scopes[scope_of(k)].0,
+                    &redefined[scope_of(k)],
                     opt,
                     &cache,
                 );
@@ -498,7 +534,7 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                 let equation = flat[k + 1..].iter().enumerate().any(|(j, later)| {
                     later.prev.is_none()
                         && stated_value(&flat, k + 1 + j)
-                        && defs.contains_key(later.claim)
+                        && scopes[scope_of(k)].0.contains_key(later.claim)
                         && mentions(&x.line.ast, later.claim)
                             != mentions(&flat[against].line.ast, later.claim)
                 });
@@ -509,6 +545,16 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                 });
                 v
             }
+        };
+        let verdict = match verdict {
+            Verdict::False { against, .. } if x.restates => Verdict::Undecided {
+                against,
+                reason: format!(
+                    "{} is stated again with a value other than the one at line {against}: a new case, or a wrong restatement (give a new case its own name to have it checked)",
+                    x.claim
+                ),
+            },
+            v => v,
         };
         rep.holds = verdict.holds();
         lines.push(LineReport {
@@ -523,7 +569,8 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
         });
     }
     super::deadline::clear();
-    solve_equations(&flat, &compared, &defs, &mut lines);
+    let defined = |name: &str| scopes.iter().any(|s| s.0.contains_key(name));
+    solve_equations(&flat, &compared, &defined, &mut lines);
     let first_failure = lines.iter().position(|l| !l.verdict.holds());
     let displays_checked = {
         let mut d: Vec<usize> = flat
@@ -551,6 +598,142 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
         displays_checked,
         error: None,
     }
+}
+
+/// The index of a claim's first line that is a value: 1 when the chain begins with a second
+/// bare name nothing defines (`F_2 = F^* = ∫ … = 2πB`), else 0.
+fn leading_alias(c: &Claim, claims: &[Claim]) -> usize {
+    match &c.lines[..] {
+        [first, _, ..] if matches!(&first.ast, Ast::Var(v) if v != "n" && !claims.iter().any(|d| d.name == *v)) => {
+            1
+        }
+        _ => 0,
+    }
+}
+
+/// How a claim relates to earlier claims of its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Start {
+    /// A name's first claim; or a derivation of its own for a name stated before (several
+    /// lines: `r₂ = ∫_0^θ b(θ′) dθ′ = …` for a second density); or the value that solves the
+    /// equation just before it (`1 = ∫_0^2 C r² dr = …`, then `C = 3/8` after an earlier
+    /// `C = 1/2`): texts restate a symbol for a new case.
+    New,
+    /// The value stated again right after its own chain (`F &= …` then `F(n) = …`): the same
+    /// claim, compared with its last line.
+    Resumes,
+    /// The value stated again after other claims (`x = cos(2πb)·√(1−a²)`, and later, for the
+    /// sphere, `x = cos(2πb)·2√(a−a²)`): compared with the earlier value, and in force after
+    /// it; when the two differ the text may mean a new case, so that is not decided, not false.
+    Restates,
+}
+
+fn starts(claims: &[Claim]) -> Vec<Start> {
+    claims
+        .iter()
+        .enumerate()
+        .map(|(ci, c)| {
+            let before = ci.checked_sub(1).map(|p| &claims[p]);
+            let solves = before.is_some_and(|b| {
+                b.name != c.name
+                    && b.lines.iter().any(|l| mentions(&l.ast, &c.name))
+                    && !b.lines.iter().all(|l| mentions(&l.ast, &c.name))
+            });
+            if !c.continues || c.rows > 1 || solves {
+                Start::New
+            } else if before.is_some_and(|b| b.name == c.name) {
+                Start::Resumes
+            } else {
+                Start::Restates
+            }
+        })
+        .collect()
+}
+
+/// Which of a name's definitions (claim indices `vs`, in order) is in force in claim `ci`: the
+/// next one when it is a lone constant (no free variable but n) and every claim from `ci` to it
+/// uses the name (the value solves the equations they state: `1 = C∫…`, `1 = C·π`, `C = 1/π`),
+/// else the latest before it, else the first.
+fn in_force(claims: &[Claim], name: &str, vs: &[usize], ci: usize) -> (usize, bool) {
+    let uses = |c: &Claim| c.lines.iter().any(|l| mentions(&l.ast, name));
+    let closed = |c: &Claim| {
+        let mut free = BTreeSet::new();
+        free_names(&c.lines[0].ast, &HashMap::new(), &mut free);
+        free.iter().all(|v| v == "n")
+    };
+    if let Some(&next) = vs.iter().find(|&&v| v > ci)
+        && claims[next].rows == 1
+        && closed(&claims[next])
+        && claims[ci..next].iter().all(uses)
+    {
+        return (next, true);
+    }
+    let v = vs
+        .iter()
+        .rev()
+        .find(|&&v| v <= ci)
+        .or(vs.first())
+        .copied()
+        .unwrap_or(ci);
+    (v, false)
+}
+
+/// The definitions and lowered names of one scope: `key` picks the claim that defines each name,
+/// and says whether that value is one that solves the scope's equations (see `in_force`).
+fn scope(f: &DerivFile, key: &[(&str, (usize, bool))]) -> (HashMap<String, Ast>, Names) {
+    let mut defs: HashMap<String, Ast> = HashMap::new();
+    for (ci, c) in f.claims.iter().enumerate() {
+        let chosen = match key.iter().find(|(n, _)| *n == c.name) {
+            Some(&(_, (v, _))) => v == ci,
+            None => !c.continues,
+        };
+        if chosen {
+            let first = leading_alias(c, &f.claims);
+            defs.insert(c.name.clone(), c.lines[first].ast.clone());
+        }
+    }
+    // A letter that is an integration variable somewhere in the document is a variable there, and
+    // a line `x = …` elsewhere is a substitution, not a value for every x (φ = 2π r₁ after
+    // r₁ = ∫_0^φ …: r₁ is then the function of φ its chain derives).
+    let mut bound = BTreeSet::new();
+    for c in &f.claims {
+        for l in &c.lines {
+            integration_variables(&l.ast, &mut bound);
+        }
+    }
+    // …except where the letter's value solves the equations the scope states (the median x of
+    // a density, after `∫_0^2 x² dx` elsewhere).
+    for k in &bound {
+        if !key.iter().any(|(n, (_, solved))| n == k && *solved) {
+            defs.remove(k);
+        }
+    }
+    // Names that still refer to themselves through others (a change of variable stated both
+    // ways between two names that no integral binds) stand for no value: they are variables.
+    let cyclic: Vec<String> = defs
+        .keys()
+        .filter(|k| refers_to_itself(k, &defs))
+        .cloned()
+        .collect();
+    for k in &cyclic {
+        defs.remove(k);
+    }
+    let mut names = Names::new();
+    loop {
+        let before = names.len();
+        for (k, d) in &defs {
+            if names.contains_key(k) {
+                continue;
+            }
+            if let Ok(e) = lower(d, &names) {
+                names.insert(k.clone(), e);
+            }
+        }
+        if names.len() == before {
+            break;
+        }
+    }
+    (defs, names)
 }
 
 /// The variables that integrals and brackets in `a` bind.
@@ -609,9 +792,23 @@ fn relatively_close(x: &Float, y: &Float, digits: u64) -> bool {
 
 /// Whether `a` mentions the free name `v`.
 fn mentions(a: &Ast, v: &str) -> bool {
-    let mut s = BTreeSet::new();
-    free_names(a, &HashMap::new(), &mut s);
-    s.contains(v)
+    // Where it occurs as written, outside the variables integrals and brackets name: a bracket
+    // without one (`C·[r²/2]_0^2` written `C r²/2 |_0^2`) mentions every name in its body.
+    match a {
+        Ast::Var(s) => s == v,
+        Ast::Num(_) | Ast::Pi => false,
+        Ast::Neg(y) | Ast::Call(_, y) => mentions(y, v),
+        Ast::Hemisphere(y) => v != "θ" && v != "φ" && mentions(y, v),
+        Ast::Add(y, z) | Ast::Sub(y, z) | Ast::Mul(y, z) | Ast::Div(y, z) | Ast::Pow(y, z) => {
+            mentions(y, v) || mentions(z, v)
+        }
+        Ast::Int { body, var, lo, hi } => {
+            mentions(lo, v) || mentions(hi, v) || (var != v && mentions(body, v))
+        }
+        Ast::Bracket { body, var, lo, hi } => {
+            mentions(lo, v) || mentions(hi, v) || (var.as_deref() != Some(v) && mentions(body, v))
+        }
+    }
 }
 
 /// Whether `v` occurs in `a` only as a factor of the top-level product (C, C², −C·X/Y), never
@@ -651,7 +848,9 @@ fn unknown_constant(a: &Ast, b: &Ast, defs: &HashMap<String, Ast>) -> Option<Str
 /// Whether line `d` states a value and nothing more: a claim of one line (`C = 1/π`), not one
 /// whose chain goes on (`I = ∫ … = 1/(n+1)` is a name for an integral that is then derived).
 fn stated_value(flat: &[Flat], d: usize) -> bool {
-    flat[d].prev.is_none() && flat.get(d + 1).is_none_or(|next| next.prev != Some(d))
+    flat[d].prev.is_none()
+        && flat[d].lone
+        && flat.get(d + 1).is_none_or(|next| next.prev != Some(d))
 }
 
 /// Equations solved in a later step: where an earlier chain states an equation in a constant C
@@ -662,18 +861,20 @@ fn stated_value(flat: &[Flat], d: usize) -> bool {
 fn solve_equations(
     flat: &[Flat],
     compared: &[Option<usize>],
-    defs: &HashMap<String, Ast>,
+    defined: &dyn Fn(&str) -> bool,
     lines: &mut [LineReport],
 ) {
     for d in 0..flat.len() {
         let name = flat[d].claim;
-        if lines[d].verdict != Verdict::Definition
-            || !defs.contains_key(name)
-            || !stated_value(flat, d)
-        {
+        if lines[d].verdict != Verdict::Definition || !defined(name) || !stated_value(flat, d) {
             continue;
         }
-        let Some(k) = (0..d).find(|&k| {
+        // The nearest equation before it, after the name's previous value.
+        let since = (0..d)
+            .rev()
+            .find(|&k| flat[k].claim == name && stated_value(flat, k))
+            .map_or(0, |k| k + 1);
+        let Some(k) = (since..d).rev().find(|&k| {
             flat[k].claim != name
                 && lines[k].verdict.is_step()
                 && compared[k].is_some_and(|a| {
@@ -723,6 +924,7 @@ fn step(
     domain: &Domain,
     prec: u32,
     defs: &HashMap<String, Ast>,
+    redefined: &BTreeMap<&str, Vec<usize>>,
     opt: &Options,
     cache: &NumericCache,
 ) -> Verdict {
@@ -808,6 +1010,25 @@ fn step(
                     only_b
                         .iter()
                         .map(|s| s.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            };
+        }
+        // A symbol the text defines for several cases (r₂ for one density, then another) may,
+        // in a relation outside its own chains, mean a case whose definition the text left out
+        // ("the same steps give cos θ = 1 − r₂").
+        if let Some((name, at)) = redefined.iter().find(|(name, _)| {
+            flat[k].claim != **name
+                && (mentions(&flat[a].line.ast, name) || mentions(&flat[k].line.ast, name))
+        }) {
+            return Verdict::Undecided {
+                against,
+                reason: format!(
+                    "false if {name} is the one in force here, but the text defines {name} {} times (lines {}): if this line means another case, state its definition before it",
+                    at.len(),
+                    at.iter()
+                        .map(ToString::to_string)
                         .collect::<Vec<_>>()
                         .join(", ")
                 ),
