@@ -53,6 +53,16 @@ fn first_false_at(src: &str, line: usize) {
     );
 }
 
+/// The true text passes, and with `from` replaced by `to` it is rejected first at `line`.
+fn both_ways(src: &str, from: &str, to: &str, line: usize) {
+    all_hold(src);
+    assert!(
+        src.contains(from),
+        "the mutation must change the text: {from}"
+    );
+    first_false_at(&src.replace(from, to), line);
+}
+
 /// The step at `line` is not decided, for a reason containing `why`.
 fn undecided_at(src: &str, line: usize, why: &str) {
     let r = check_md(src);
@@ -76,9 +86,8 @@ $$ C = \\frac{3}{8} $$
 
 #[test]
 fn a_constant_solved_again_for_a_new_equation_takes_the_new_value() {
-    all_hold(TWO_DENSITIES);
     // The second solution wrong: rejected where it is stated, not where the first one was.
-    first_false_at(&TWO_DENSITIES.replace("{3}{8}", "{3}{7}"), 9);
+    both_ways(TWO_DENSITIES, "{3}{8}", "{3}{7}", 9);
     // The first one wrong: the second chain is unaffected.
     let r = check_md(&TWO_DENSITIES.replace("{1}{2} $$", "{1}{3} $$"));
     assert!(matches!(
@@ -100,11 +109,7 @@ $$ 1 = C \\cdot 2 \\pi \\frac{1}{2} $$
 $$ 1 = C \\cdot \\pi $$
 $$ C = \\frac{1}{\\pi} $$
 ";
-    all_hold(src);
-    first_false_at(
-        &src.replace("\\cdot 2 \\pi \\frac{1}{2}", "\\cdot 2 \\pi"),
-        2,
-    );
+    both_ways(src, "\\cdot 2 \\pi \\frac{1}{2}", "\\cdot 2 \\pi", 2);
 }
 
 const RESTATED_DERIVATION: &str = "\
@@ -123,12 +128,8 @@ $$ \\cos(\\theta) = \\sqrt{1 - r_2} $$
 
 #[test]
 fn a_name_derived_afresh_is_a_new_definition_in_force_after_it() {
-    all_hold(RESTATED_DERIVATION);
     // The new derivation's own step is still checked.
-    first_false_at(
-        &RESTATED_DERIVATION.replace("= 1 - \\cos^2", "= 1 + \\cos^2"),
-        9,
-    );
+    both_ways(RESTATED_DERIVATION, "= 1 - \\cos^2", "= 1 + \\cos^2", 9);
     // A wrong relation in the name is not passed: false for the r₂ in force, and not decided
     // only because r₂ might mean a case the text left out (see the next test).
     undecided_at(
@@ -164,9 +165,8 @@ $$ 0.5 = \\frac{x^2}{4} $$
 $$ x^2 = 2$$
 $$ x = \\sqrt{2}$$
 ";
-    all_hold(src);
     // A wrong value makes every equation it solves false: the first is reported.
-    first_false_at(&src.replace("x = \\sqrt{2}", "x = \\sqrt{3}"), 5);
+    both_ways(src, "x = \\sqrt{2}", "x = \\sqrt{3}", 5);
 }
 
 #[test]
@@ -180,11 +180,7 @@ $$P = \\int_0^\\theta p(\\theta) \\, d\\theta = \\int_0^\\theta \\sin \\theta \\
 
 $$Q = \\int_0^\\phi p(\\phi) \\, d\\phi = \\dfrac{\\phi}{2\\pi}$$
 ";
-    all_hold(src);
-    first_false_at(
-        &src.replace("= \\int_0^\\theta \\sin", "= \\int_0^\\theta \\cos"),
-        5,
-    );
+    both_ways(src, "= \\int_0^\\theta \\sin", "= \\int_0^\\theta \\cos", 5);
 }
 
 #[test]
@@ -196,8 +192,7 @@ $$ = 2 \\pi \\int_{0}^{\\pi/2} \\cos^3(\\theta) \\sin(\\theta) d\\theta = \\frac
     let r = check_md(src);
     assert_eq!(r.len(), 3, "{r:?}");
     assert_eq!(r[0], (1, Verdict::Definition));
-    all_hold(src);
-    first_false_at(&src.replace("\\frac{\\pi}{2}", "\\frac{\\pi}{4}"), 2);
+    both_ways(src, "\\frac{\\pi}{2}", "\\frac{\\pi}{4}", 2);
     // Separated by prose, the expression stands alone and the `=` row continues nothing.
     let apart = src.replace(
         "$$\n$$ =",
@@ -210,23 +205,22 @@ $$ = 2 \\pi \\int_{0}^{\\pi/2} \\cos^3(\\theta) \\sin(\\theta) d\\theta = \\frac
 #[test]
 fn a_word_as_a_whole_subscript_is_a_label() {
     let src = "$$ S = 2 \\pi (1 - \\cos\\theta_{max}) = 2 \\pi - 2 \\pi \\cos \\theta_{max} $$\n";
-    all_hold(src);
-    first_false_at(&src.replace("- 2 \\pi \\cos", "- \\pi \\cos"), 1);
+    both_ways(src, "- 2 \\pi \\cos", "- \\pi \\cos", 1);
 }
 
 #[test]
 fn an_evaluation_bar_in_the_letter_of_its_bound() {
     let src = "$$ \\int_0^\\theta \\sin \\theta \\, d\\theta = \\left [ -\\cos \\theta \\right ]_0^{\\theta} = 1 - \\cos \\theta $$\n";
-    all_hold(src);
-    first_false_at(&src.replace("= 1 - \\cos", "= 1 + \\cos"), 1);
+    both_ways(src, "= 1 - \\cos", "= 1 + \\cos", 1);
 }
 
 #[test]
 fn a_value_stated_again_right_after_its_chain_is_compared_with_it() {
     let src = "$$ F = \\frac{1}{2\\pi} \\int_0^1 2 x \\, dx = \\frac{1}{2\\pi} $$\n$$ F = \\frac{1}{2\\pi} $$\n";
-    all_hold(src);
-    first_false_at(
-        &src.replace("$$ F = \\frac{1}{2\\pi} $$", "$$ F = \\frac{1}{\\pi} $$"),
+    both_ways(
+        src,
+        "$$ F = \\frac{1}{2\\pi} $$",
+        "$$ F = \\frac{1}{\\pi} $$",
         2,
     );
 }
@@ -256,8 +250,7 @@ $$ x = \\cos(2 \\pi b) \\sqrt{1 - a^2} $$
 #[test]
 fn a_second_bare_name_at_the_head_of_a_chain_is_an_alias() {
     let src = "$$ F_2 = F^* = \\int_0^{2\\pi}\\int_0^{\\pi/2} B \\cos \\theta \\sin \\theta \\, d\\theta \\, d \\phi = \\pi B $$\n";
-    all_hold(src);
-    first_false_at(&src.replace("= \\pi B", "= 2 \\pi B"), 1);
+    both_ways(src, "= \\pi B", "= 2 \\pi B", 1);
 }
 
 #[test]
@@ -282,6 +275,5 @@ fn a_hemisphere_integral_with_its_angles_written_out() {
 #[test]
 fn an_operator_name_as_a_whole_subscript_is_a_label() {
     let src = "$$ C = \\frac{1}{\\pi(1-\\cos^2(\\theta_{\\max}))} = \\frac{1}{\\pi \\sin^2 \\theta_{\\max}} $$\n";
-    all_hold(src);
-    first_false_at(&src.replace("\\pi \\sin^2", "\\pi \\cos^2"), 1);
+    both_ways(src, "\\pi \\sin^2", "\\pi \\cos^2", 1);
 }
