@@ -277,3 +277,44 @@ fn an_operator_name_as_a_whole_subscript_is_a_label() {
     let src = "$$ C = \\frac{1}{\\pi(1-\\cos^2(\\theta_{\\max}))} = \\frac{1}{\\pi \\sin^2 \\theta_{\\max}} $$\n";
     both_ways(src, "\\pi \\sin^2", "\\pi \\cos^2", 1);
 }
+
+const BACK_SUBSTITUTION: &str = "\
+$$\\begin{aligned}
+a^2 \\int_1^2 \\frac{1}{v^2} dv &= a^2 [-\\frac{1}{v}]_1^2
+\\end{aligned}$$
+
+Back-substituting $v = a^2 + u^2$:
+
+$$\\begin{aligned}
+-a^2 \\frac{1}{v} &= -a^2 \\frac{1}{a^2 + u^2}
+\\end{aligned}$$
+";
+
+#[test]
+fn a_substitution_stated_in_prose_joins_two_names() {
+    all_hold(BACK_SUBSTITUTION);
+    let r = check_md(BACK_SUBSTITUTION);
+    match &r.iter().rfind(|(l, _)| *l == 8).expect("line 8").1 {
+        Verdict::Holds { detail, .. } => {
+            assert!(
+                detail.starts_with("with v = a^2 + u^2 (line 5) substituted"),
+                "{detail}"
+            )
+        }
+        other => panic!("{other:?}"),
+    }
+    // A wrong step, or a substitution that does not make it true, is not passed: without a
+    // value that joins them the two names stay two names.
+    let why = "the two lines use different free names";
+    for (from, to) in [
+        ("{a^2 + u^2}\n", "{a^2 + 2u^2}\n"),
+        ("$v = a^2 + u^2$", "$v = a^2 - u^2$"),
+    ] {
+        assert!(BACK_SUBSTITUTION.contains(from));
+        undecided_at(&BACK_SUBSTITUTION.replace(from, to), 8, why);
+    }
+    // Stated after the step, it is not used.
+    let after = BACK_SUBSTITUTION.replace("Back-substituting $v = a^2 + u^2$:", "Then:")
+        + "\nwhere $v = a^2 + u^2$.\n";
+    undecided_at(&after, 8, why);
+}

@@ -31,6 +31,7 @@ const GETS_ITS_VERDICT: &[&str] = &[
     "scratchapixel-gi-uniform-hemisphere.md",
     "scratchapixel-perlin-sphere-sampling.md",
     "sibaku-beckmann-distribution.md",
+    "sibaku-ggx-distribution.md",
     "sibaku-power-cosine-sector.md",
     "sibaku-uniform-hemisphere.md",
     "tomasi-01a-flux.md",

@@ -96,6 +96,9 @@ pub enum Item {
     Row(Row),
     /// The end of a display block or fence: a following row without `=` starts nothing.
     Break,
+    /// Inline math in prose stating one value for one name (`Back-substituting $v = a^2 + u^2$`):
+    /// not a claim to check, but a substitution a step may rely on.
+    Inline(Row),
     /// A display block starts here (for the count of displays found).
     Display((usize, usize)),
     /// A region of math that is not read, with the reason.
@@ -713,6 +716,13 @@ fn markdown_items(
                     || (inner.contains("\\int") && inner.contains('=')))
             {
                 math_rows(&text[i + 1..end], &pos[i + 1..end], out);
+            } else if close.is_some_and(|k| text[k] == '$') && inner.matches('=').count() == 1 {
+                out.push(Item::Inline(Row {
+                    chars: text[i + 1..end].to_vec(),
+                    pos: pos[i + 1..end].to_vec(),
+                    latex: true,
+                    display: false,
+                }));
             }
             i = (end + 1).min(text.len());
             at_line_start = false;
@@ -837,7 +847,7 @@ pub fn items(text: &str, kind: Kind) -> Result<Vec<Item>, FileError> {
         };
         for it in &mut out {
             match it {
-                Item::Row(r) => r.pos.iter_mut().for_each(|p| *p = place(*p)),
+                Item::Row(r) | Item::Inline(r) => r.pos.iter_mut().for_each(|p| *p = place(*p)),
                 Item::Display(p) => *p = place(*p),
                 Item::Unread(u) => (u.line, u.column) = place((u.line, u.column)),
                 Item::Domain(_) | Item::Break => {}

@@ -46,6 +46,22 @@ pub struct Line {
     pub display: usize,
 }
 
+/// A value for a name stated in prose (`Back-substituting $v = a_g^2 + u^2$`): not checked, and
+/// not a definition; a step whose two lines differ by that name is checked with it substituted.
+#[derive(Clone, Debug)]
+pub struct Substitution {
+    /// 1-based line and column of the statement.
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+    /// The name it gives a value (`v`).
+    pub name: String,
+    /// The value.
+    pub value: Ast,
+    /// As written.
+    pub text: String,
+}
+
 /// A claim: its name and its chain of expressions.
 #[derive(Clone, Debug)]
 pub struct Claim {
@@ -94,6 +110,8 @@ pub struct DerivFile {
     /// Statements of the measure (`dω = \sin\theta\,d\theta\,d\phi`): recognized as the solid
     /// angle's and noted, not checked.
     pub measures: Vec<Unread>,
+    /// Values for names stated in prose, in document order.
+    pub substitutions: Vec<Substitution>,
 }
 
 /// Parses a `.deriv` file from bytes (a header, if any, gives the domain; else n is real).
@@ -323,6 +341,7 @@ pub fn parse_document(
     // A display that is a lone expression (`\int_\omega \cos^3\theta\,dA`), waiting for a
     // display right below it that continues it (`= \int_0^{2\pi} …`): the chain's first line.
     let mut lone: Option<Span> = None;
+    let mut inline: Vec<super::document::Row> = Vec::new();
     // Per display block: whether something in it was not read, whether it holds a claim.
     let mut blocks: Vec<(bool, bool)> = Vec::new();
     let unread_at = |(line, column): (usize, usize), reason: String| Unread {
@@ -338,6 +357,10 @@ pub fn parse_document(
                     current = d;
                     given = true;
                 }
+                continue;
+            }
+            Item::Inline(r) => {
+                inline.push(r);
                 continue;
             }
             Item::Break => {
@@ -541,7 +564,9 @@ pub fn parse_document(
                 .take_while(|c| c.is_whitespace() || *c == '&')
                 .count();
             let body: String = src.chars().skip(lead).collect();
-            let body = body.trim_end().to_string();
+            let body = body
+                .trim_end_matches(|c: char| c.is_whitespace() || c == '&')
+                .to_string();
             let rel = match &carried {
                 Some(c) if rel.kind == Relation::Equal => c.clone(),
                 _ => rel.clone(),
@@ -629,6 +654,46 @@ pub fn parse_document(
         }
     }
     claims.retain(|c| !c.lines.is_empty());
+    // Inline statements `name = value`: read with the document's dialect; any that does not
+    // read is prose, as inline math is.
+    let dialect = Dialect {
+        latex: true,
+        claims: names.clone(),
+        words: words.clone(),
+        functions: functions.clone(),
+    };
+    let substitutions: Vec<Substitution> = inline
+        .iter()
+        .filter_map(|r| {
+            let parts = split(&r.chars, &r.pos, r.latex);
+            let [st] = &parts.statements[..] else {
+                return None;
+            };
+            let [left, right] = &st.pieces[..] else {
+                return None;
+            };
+            let (name, None) = claim_name(left, r.latex)? else {
+                return None;
+            };
+            if st
+                .relations
+                .first()
+                .is_none_or(|rel| rel.kind != Relation::Equal)
+                || name == "n"
+            {
+                return None;
+            }
+            let value = parse_expr_in(right.text().trim(), &dialect).ok()?;
+            let (line, column) = left.start();
+            Some(Substitution {
+                line,
+                column,
+                name,
+                value,
+                text: format!("{} = {}", left.text().trim(), right.text().trim()),
+            })
+        })
+        .collect();
     if claims.is_empty() && unread.is_empty() {
         unread.push(unread_at(
             (0, 0),
@@ -655,5 +720,6 @@ pub fn parse_document(
         unread,
         displays,
         measures,
+        substitutions,
     })
 }

@@ -18,7 +18,7 @@ use serde::Serialize;
 use super::Rule;
 use super::check::{CheckConfig, StepReport, Strength, Vals, Witness, compare, values_with};
 use super::domain::Domain;
-use super::file::{Claim, DerivFile, Line};
+use super::file::{Claim, DerivFile, Line, Substitution};
 use super::lower::{EvalError, LimitExceeded, Names, check_limits, eval_numeric, lower, magnitude};
 use super::parser::Ast;
 use super::parser::subst_var;
@@ -526,6 +526,7 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                     prec,
                     &scopes[scope_of(k)].0,
                     &redefined[scope_of(k)],
+                    &f.substitutions,
                     opt,
                     &cache,
                 );
@@ -736,6 +737,63 @@ fn scope(f: &DerivFile, key: &[(&str, (usize, bool))]) -> (HashMap<String, Ast>,
     (defs, names)
 }
 
+/// Lines `a` and `k` with the prose substitutions stated before line `k` put in, the most
+/// recent for each name, until their free names agree (at most four rounds: `v = a² + u²`, then
+/// `u = tan θ′`): a blank report to check them in, the two expressions and what was used.
+fn substituted(
+    flat: &[Flat],
+    a: usize,
+    k: usize,
+    defs: &HashMap<String, Ast>,
+    subs: &[Substitution],
+) -> Option<(StepReport, (Ast, Ast, String))> {
+    let at = flat[k].line.line;
+    let (mut x, mut y) = (flat[a].line.ast.clone(), flat[k].line.ast.clone());
+    let mut used: Vec<&Substitution> = Vec::new();
+    for _ in 0..4 {
+        let (mut fa, mut fb) = (BTreeSet::new(), BTreeSet::new());
+        free_names(&x, defs, &mut fa);
+        free_names(&y, defs, &mut fb);
+        let differ: BTreeSet<&String> = fa.symmetric_difference(&fb).collect();
+        if differ.is_empty() {
+            break;
+        }
+        let next: Vec<&Substitution> = differ
+            .iter()
+            .filter_map(|v| {
+                subs.iter().rev().find(|s| {
+                    s.name == **v && s.line <= at && !used.iter().any(|u| u.name == s.name)
+                })
+            })
+            .collect();
+        if next.is_empty() {
+            return None;
+        }
+        for s in next {
+            x = subst_var(&x, &s.name, &s.value);
+            y = subst_var(&y, &s.name, &s.value);
+            used.push(s);
+        }
+    }
+    if used.is_empty() {
+        return None;
+    }
+    let mut rep = StepReport::blank(
+        k + 1,
+        flat[k].claim,
+        flat[k].line.text.clone(),
+        Rule::Simplify,
+        "",
+    );
+    rep.symbolic = String::new();
+    let text = used
+        .iter()
+        .map(|s| format!("{} (line {})", s.text, s.line))
+        .collect::<Vec<_>>()
+        .join(", ");
+    Some((rep, (x, y, text)))
+}
+
 /// The variables that integrals and brackets in `a` bind.
 fn integration_variables(a: &Ast, out: &mut BTreeSet<String>) {
     let mut stack = vec![a];
@@ -925,6 +983,7 @@ fn step(
     prec: u32,
     defs: &HashMap<String, Ast>,
     redefined: &BTreeMap<&str, Vec<usize>>,
+    subs: &[Substitution],
     opt: &Options,
     cache: &NumericCache,
 ) -> Verdict {
@@ -996,6 +1055,25 @@ fn step(
         let only_a: Vec<&String> = fa.difference(&fb).collect();
         let only_b: Vec<&String> = fb.difference(&fa).collect();
         if !only_a.is_empty() && !only_b.is_empty() {
+            // A substitution the text states in prose (`back-substituting $v = a^2 + u^2$`)
+            // may join the two: checked with it put in.
+            if let Some((mut with, used)) = substituted(flat, a, k, defs, subs)
+                && {
+                    numeric_only(&mut with, &used.0, &used.1, cfg, prec, defs, domain, cache);
+                    with.holds && with.strength != Strength::Unchecked
+                }
+            {
+                let detail = format!(
+                    "with {} substituted: agrees to {} digits at {} points",
+                    used.2, cfg.digits, with.numeric_checked
+                );
+                *rep = with;
+                return Verdict::Holds {
+                    strength: rep.strength,
+                    against,
+                    detail,
+                };
+            }
             // I on one side and B on the other: two names for what the text may treat as one
             // quantity; as independent variables the step would be refuted for a renaming.
             return Verdict::Undecided {
