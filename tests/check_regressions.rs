@@ -298,3 +298,27 @@ fn a_statement_of_the_solid_angle_measure_is_noted_not_refused() {
     // A measure that is not the solid angle's is not read, never taken for one.
     assert_eq!(f.unread.first().map(|u| u.line), Some(3), "{:?}", f.unread);
 }
+
+#[test]
+fn a_differential_before_a_fraction_bar_takes_the_denominator_into_the_integrand() {
+    // ∫_1^2 dx/x is ∫_1^2 (1/x) dx = ln 2, not (∫_1^2 dx)/x.
+    let r = check("n: real\nE = ∫_1^2 dx/x = ln 2\n");
+    assert!(r.iter().all(|(_, v)| v.holds()), "{r:?}");
+    let r = check("n: real\nE = ∫_1^2 dx/x = ln 3\n");
+    assert!(matches!(r[1].1, Verdict::False { .. }), "{r:?}");
+    all_proved("n: real\nE = ∫_0^1 dx x^n = 1/(n+1)\n");
+}
+
+#[test]
+fn a_thin_space_before_final_punctuation_is_spacing() {
+    for end in ["\\,.", "\\,,", "\\;.", "\\,", "\\;\\text{(Phong)}"] {
+        let md = format!("$$ E = 2\\pi\\int_0^1 x^n\\,dx = \\frac{{2\\pi}}{{n+1}}{end} $$\n");
+        let f = parse_document(md.as_bytes(), Kind::Markdown, None).unwrap();
+        assert!(f.unread.is_empty(), "{end}: {:?}", f.unread);
+        let r = check_kind(&md, Kind::Markdown);
+        assert!(r.iter().all(|(_, v)| v.holds()), "{end}: {r:?}");
+        let wrong = md.replace("{n+1}", "{n+2}");
+        let r = check_kind(&wrong, Kind::Markdown);
+        assert!(matches!(r[1].1, Verdict::False { .. }), "{end}: {r:?}");
+    }
+}

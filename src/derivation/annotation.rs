@@ -368,6 +368,17 @@ fn strip_punctuation(piece: &mut Span, row_end: bool) {
             return;
         }
         let last = piece.chars[n - 1];
+        // \, \; \! \: \quad at the end — before punctuation, whose ',' or ';' it may end in
+        // (`\frac{\pi}{2}\,,`); not the `\\` of a row break.
+        if n >= 2
+            && piece.chars[n - 2] == '\\'
+            && (n < 3 || piece.chars[n - 3] != '\\')
+            && matches!(last, ',' | ';' | '!' | ':' | ' ')
+        {
+            piece.chars.truncate(n - 2);
+            piece.pos.truncate(n - 2);
+            continue;
+        }
         if last.is_whitespace() || (row_end && matches!(last, '.' | ',' | ';')) || last == '~' {
             // A decimal point belongs to its number (`2.`): keep it after a digit.
             if last == '.' && n >= 2 && piece.chars[n - 2].is_ascii_digit() {
@@ -375,12 +386,6 @@ fn strip_punctuation(piece: &mut Span, row_end: bool) {
             }
             piece.chars.pop();
             piece.pos.pop();
-            continue;
-        }
-        // \, \; \! \: \quad at the end.
-        if n >= 2 && piece.chars[n - 2] == '\\' && matches!(last, ',' | ';' | '!' | ':' | ' ') {
-            piece.chars.truncate(n - 2);
-            piece.pos.truncate(n - 2);
             continue;
         }
         let tail: String = piece

@@ -372,7 +372,13 @@ impl Parser {
     }
 
     fn term(&mut self) -> PResult {
-        let mut factors = vec![(false, self.unary()?)];
+        let first = self.unary()?;
+        self.term_after(first)
+    }
+
+    /// The rest of a product whose first factor is read: `· b / c …`.
+    fn term_after(&mut self, first: Ast) -> PResult {
+        let mut factors = vec![(false, first)];
         loop {
             if self.eat('*') {
                 factors.push((false, self.unary()?));
@@ -413,14 +419,16 @@ impl Parser {
         let at = self.col();
         if self.eat('^') {
             let e = self.unary_no_juxt()?;
-            if matches!(base, Ast::Var(_))
+            if let Ast::Var(f) = &base
                 && e == Ast::Neg(Box::new(Ast::Num(Rational::from(1))))
                 && *self.peek() == Tok::Sym('(')
             {
                 // F^{-1}(u): an inverse function, not F⁻¹·u.
                 return Err(ParseError {
                     column: at,
-                    message: "an inverse function F^{-1}(…) is outside the language".into(),
+                    message: format!(
+                        "'{f}^{{-1}}(…)' is an inverse function, outside the language; write 1/{f}·(…) for the reciprocal"
+                    ),
                 });
             }
             if base == euler() {
@@ -946,6 +954,9 @@ impl Parser {
             self.bump();
             let body = if self.starts_primary() {
                 self.term()?
+            } else if matches!(self.peek(), Tok::Sym('/' | '*')) {
+                // `∫_1^2 dx/x`: the integrand is 1/x, not the integral divided by x.
+                self.term_after(Ast::Num(Rational::from(1)))?
             } else {
                 Ast::Num(Rational::from(1))
             };
