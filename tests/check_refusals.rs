@@ -771,3 +771,42 @@ fn cli_lists_the_unread_display_and_skip_unreadable_passes() {
     assert!(out.contains("1 region not read (skipped)"), "{out}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+// ---- Mended after the audit: names and places the first version got wrong ----
+
+#[test]
+fn a_refusal_inside_a_commands_argument_is_placed_where_it_stands() {
+    // `\frac{1}{\tan\theta}`: the `\tan`, not the `\frac`.
+    refused(
+        Kind::Markdown,
+        &display(r"E = \frac{1}{\tan\theta}"),
+        (2, 14),
+        &[r"'\tan'"],
+    );
+}
+
+#[test]
+fn sized_norm_and_angle_delimiters_are_named_as_written() {
+    refused(
+        Kind::Markdown,
+        &display(r"E = \left\| x \right\|"),
+        (2, 5),
+        &[r"the delimiter '\left\|' (a norm) is outside the language"],
+    );
+    refused(
+        Kind::Markdown,
+        &display(r"E = \bigl< x \bigr>"),
+        (2, 5),
+        &[r"the delimiter '\bigl<' (an angle bracket) is outside the language"],
+    );
+}
+
+#[test]
+fn a_differential_inside_a_font_is_read() {
+    let f = parse(
+        Kind::Markdown,
+        &display(r"E = \int_\Omega \cos\theta \, \mathrm{d\omega} = \pi"),
+    );
+    assert!(f.unread.is_empty(), "{:?}", f.unread);
+    assert_eq!(f.claims[0].lines.len(), 2);
+}

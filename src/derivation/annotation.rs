@@ -168,10 +168,35 @@ fn group_at(chars: &[char], mut i: usize) -> (usize, String) {
     }
 }
 
+/// Whether the character at `i` follows `\left`, `\right`, `\bigl` or another command that
+/// sizes the delimiter after it.
+fn after_sized_delimiter(chars: &[char], i: usize) -> bool {
+    let mut j = i;
+    while j > 0 && chars[j - 1] == ' ' {
+        j -= 1;
+    }
+    let end = j;
+    while j > 0 && chars[j - 1].is_ascii_alphabetic() {
+        j -= 1;
+    }
+    let word: String = chars[j..end].iter().collect();
+    j > 0
+        && chars[j - 1] == '\\'
+        && (matches!(word.as_str(), "left" | "right" | "middle")
+            || ["big", "Big", "bigg", "Bigg"].iter().any(|b| {
+                word.strip_prefix(b)
+                    .is_some_and(|r| matches!(r, "" | "l" | "r" | "m"))
+            }))
+}
+
 /// A relation at `i` at the top level: its kind, its symbol and the index after it.
 fn relation_at(chars: &[char], i: usize, latex: bool) -> Option<(Relation, String, usize)> {
     let c = chars[i];
     let next = chars.get(i + 1).copied();
+    if matches!(c, '<' | '>') && after_sized_delimiter(chars, i) {
+        // `\left< x \right>`: an angle bracket, which the reader names and refuses.
+        return None;
+    }
     match c {
         ':' if next == Some('=') => return Some((Relation::Equal, ":=".into(), i + 2)),
         '=' if next == Some('>') && !latex => {

@@ -446,6 +446,9 @@ impl Lexer<'_> {
 
     /// A TeX argument read as math in place, wrapped in `{ }` (a grouping).
     fn arg_tokens(&mut self, col: usize, what: &str) -> Result<(), ParseError> {
+        self.skip_spaces();
+        // Where the argument's text starts, so that what is in it is placed where it stands.
+        let start = self.i + usize::from(self.peek() == Some('{'));
         let Some(a) = self.raw_arg() else {
             return Err(err(col, format!("'{what}' needs an argument")));
         };
@@ -454,7 +457,12 @@ impl Lexer<'_> {
             return Ok(());
         }
         self.push(Tok::Sym('{'), col);
-        self.inline(&a, col)?;
+        let sub = tokenize_inner(&a, self.latex).map_err(|e| err(start + e.column, e.message))?;
+        for (t, c) in sub {
+            if t != Tok::End {
+                self.push(t, start + c);
+            }
+        }
         self.push(Tok::Sym('}'), col);
         Ok(())
     }
@@ -649,6 +657,10 @@ impl Lexer<'_> {
                     if inner == "d" {
                         // \mathrm{d}x: the differential's d, joined to the variable below.
                         self.push(Tok::Ident("d".into()), col);
+                    } else if let Some(rest) = inner.strip_prefix("d\\") {
+                        // \mathrm{d\omega}: the differential written inside the font.
+                        self.push(Tok::Ident("d".into()), col);
+                        self.inline(&format!("\\{rest}"), col)?;
                     } else if !name_like && !inner.starts_with('\\') {
                         return Err(err(
                             col,
@@ -743,7 +755,14 @@ impl Lexer<'_> {
             '(' | ')' | '[' | ']' | '|' => self.push(Tok::Sym(d), col),
             '.' if name == "left" => self.push(Tok::Sym('⟦'), col),
             '.' => {}
-            '<' | '>' => return Err(err(col, "an angle bracket is outside the language")),
+            '<' | '>' => {
+                return Err(err(
+                    col,
+                    format!(
+                        "the delimiter '\\{name}{d}' (an angle bracket) is outside the language (delimiters: ( ) [ ] \\{{ \\}} | .)"
+                    ),
+                ));
+            }
             '\\' => {
                 let s = self.i;
                 while self.peek().is_some_and(|c| c.is_ascii_alphabetic()) {
@@ -764,6 +783,15 @@ impl Lexer<'_> {
                     "lbrack" => self.push(Tok::Sym('['), col),
                     "rbrack" => self.push(Tok::Sym(']'), col),
                     "vert" | "rvert" | "lvert" => self.push(Tok::Sym('|'), col),
+                    "" if self.peek() == Some('|') => {
+                        self.i += 1;
+                        return Err(err(
+                            col,
+                            format!(
+                                "the delimiter '\\{name}\\|' (a norm) is outside the language (delimiters: ( ) [ ] \\{{ \\}} | .)"
+                            ),
+                        ));
+                    }
                     _ => {
                         return Err(err(
                             col,
