@@ -810,3 +810,27 @@ fn a_differential_inside_a_font_is_read() {
     assert!(f.unread.is_empty(), "{:?}", f.unread);
     assert_eq!(f.claims[0].lines.len(), 2);
 }
+
+#[test]
+fn a_square_root_as_a_bound_is_read_and_another_function_is_told_how() {
+    // TeX takes `^\sqrt{3}` whole, and so does the reader (plain `^sqrt(3)` too).
+    for src in [
+        display(r"E = \int_0^\sqrt{3} x \, dx = \frac{3}{2}"),
+        deriv("E = ∫_0^sqrt(3) x dx = 3/2"),
+    ] {
+        let kind = if src.starts_with("$$") {
+            Kind::Markdown
+        } else {
+            Kind::Deriv
+        };
+        let f = parse(kind, &src);
+        assert!(f.unread.is_empty(), "{:?}\n{src}", f.unread);
+        assert_eq!(f.claims[0].lines.len(), 2, "{src}");
+    }
+    refused(
+        Kind::Deriv,
+        &deriv("F = ∫_0^cos(1) x dx = cos(1)^2/2"),
+        (2, 9),
+        &["'cos' in a bound", "put the bound in braces, ^{cos(…)}"],
+    );
+}

@@ -471,7 +471,9 @@ impl Parser {
             let e = self.expr()?;
             self.expect(')')?;
             Ok(e)
-        } else if *self.peek() == Tok::Frac {
+        } else if *self.peek() == Tok::Frac || matches!(self.peek(), Tok::Ident(s) if s == "sqrt") {
+            // `^\frac{π}{2}`, `^\sqrt{3}`, `^sqrt(3)`: one command and its arguments, as TeX
+            // takes them.
             self.primary()
         } else {
             let neg = self.eat('-');
@@ -488,9 +490,15 @@ impl Parser {
                 column: col,
                 message: INFINITE.into(),
             }),
-            Tok::Ident(s) if FUNCTIONS.contains(&s.as_str()) || s == "int" => Err(ParseError {
+            Tok::Ident(s) if s == "int" => Err(ParseError {
                 column: col,
-                message: format!("'{s}' is a function, not a value: write {s}(…)"),
+                message: "an integral in a bound: put the bound in braces, ^{∫ …}".into(),
+            }),
+            Tok::Ident(s) if FUNCTIONS.contains(&s.as_str()) => Err(ParseError {
+                column: col,
+                message: format!(
+                    "'{s}' in a bound: put the bound in braces, ^{{{s}(…)}} (LaTeX ^{{\\{s} …}})"
+                ),
             }),
             Tok::Num(v) => Ok(Ast::Num(v)),
             Tok::Ident(s) if s == "π" => Ok(Ast::Pi),
