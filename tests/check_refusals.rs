@@ -834,3 +834,29 @@ fn a_square_root_as_a_bound_is_read_and_another_function_is_told_how() {
         &["'cos' in a bound", "put the bound in braces, ^{cos(…)}"],
     );
 }
+
+#[test]
+fn prose_where_an_expression_is_expected() {
+    // `\text{…}` right after `=` starts an annotation: the row has no right side, and the
+    // refusal quotes the prose and says how a name in text is written.
+    refused(
+        Kind::Markdown,
+        &display(r"L = \text{area} + 1"),
+        (2, 5),
+        &[
+            "expected an expression after '='",
+            r"'\text{area} + 1'",
+            r"\mathrm{…}",
+        ],
+    );
+}
+
+#[test]
+fn a_greek_name_that_may_be_a_product() {
+    refused(
+        Kind::Markdown,
+        &display(r"E = \frac{1}{nu}"),
+        (2, 14),
+        &["'nu' is the product n u", r"write \nu for ν"],
+    );
+}

@@ -111,7 +111,7 @@ fn parse_errors_point_at_the_character() {
         (
             "∫_0^inf t dt",
             5,
-            "infinite bounds are not supported: the lobes' integrals are over finite intervals",
+            "infinite bounds are not supported: the lobes' integrals are over finite intervals (substitute to a finite interval, e.g. x = t/(1 − t), to have it checked)",
         ),
         (
             "∫_0^1 t",

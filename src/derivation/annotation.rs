@@ -75,6 +75,9 @@ pub struct Statement {
     pub pieces: Vec<Span>,
     /// `relations[k]` stands between `pieces[k]` and `pieces[k + 1]`.
     pub relations: Vec<Rel>,
+    /// Introduced by an arrow that reads "becomes" (`… \rightarrow z = u^{…}`): a new
+    /// definition of its name, not a restatement to compare.
+    pub becomes: bool,
 }
 
 /// What an annotation says.
@@ -239,6 +242,28 @@ fn relation_at(chars: &[char], i: usize, latex: bool) -> Option<(Relation, Strin
     }
 }
 
+/// Whether an arrow (`\rightarrow`, `\to`, `→`, `->`) is followed by a statement of its own,
+/// `… \rightarrow z = u^{…}`: it then reads "becomes" and separates two statements, as
+/// `\Rightarrow` does, instead of relating the expressions on either side (`n \to \infty`).
+fn arrow_to_statement(chars: &[char], symbol: &str, j: usize, latex: bool) -> bool {
+    let arrow = matches!(
+        symbol,
+        "\\rightarrow" | "\\to" | "\\longrightarrow" | "\\mapsto" | "→" | "->"
+    );
+    if !arrow {
+        return false;
+    }
+    let mut depth = 0i32;
+    (j..chars.len()).any(|k| {
+        match chars[k] {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            _ => {}
+        }
+        depth <= 0 && relation_at(chars, k, latex).is_some_and(|r| r.0 == Relation::Equal)
+    })
+}
+
 /// Whether a top-level command at `i` begins an annotation (`\text{…}`, or `\quad` before
 /// prose or a condition), and not `\text{d}` (a differential).
 fn annotation_starts(chars: &[char], i: usize, before: &Span) -> bool {
@@ -307,12 +332,25 @@ pub fn split(chars: &[char], pos: &[(usize, usize)], latex: bool) -> Split {
         if depth <= 0 && !matches!(c, ')' | ']' | '}') {
             if let Some((kind, symbol, j)) = relation_at(chars, i, latex) {
                 st.pieces.push(std::mem::take(&mut cur));
-                if kind == Relation::Implies {
+                let becomes = arrow_to_statement(chars, &symbol, j, latex);
+                if kind == Relation::Implies || becomes {
                     out.statements.push(std::mem::take(&mut st));
+                    st.becomes = becomes;
                 } else {
                     st.relations.push(Rel { kind, symbol });
                 }
                 i = j;
+                continue;
+            }
+            // `integrating p(θ): P(θ) = …`: a lead-in ending in a colon, before any relation, is
+            // prose.
+            if c == ':'
+                && st.pieces.is_empty()
+                && chars.get(i + 1).is_none_or(|n| n.is_whitespace())
+                && !cur.is_blank()
+            {
+                cur = Span::default();
+                i += 1;
                 continue;
             }
             let comma = c == ',' || c == ';';
@@ -366,6 +404,17 @@ pub fn split(chars: &[char], pos: &[(usize, usize)], latex: bool) -> Split {
             });
         }
     }
+    // Words before the name in plain text are prose: `assume p(θ) = c * sinθ`,
+    // `which gives c = 1/(1 - cosθmax)`.
+    if !latex {
+        for st in &mut out.statements {
+            if let Some(first) = st.pieces.first_mut()
+                && !st.relations.is_empty()
+            {
+                strip_prose_words(first);
+            }
+        }
+    }
     // Punctuation ending the row is prose; spacing around a relation is layout.
     let statements = out.statements.len();
     for (k, st) in out.statements.iter_mut().enumerate() {
@@ -375,6 +424,39 @@ pub fn split(chars: &[char], pos: &[(usize, usize)], latex: bool) -> Split {
         }
     }
     out
+}
+
+/// Drops leading English words from a plain-text left side: lower-case words of two or more
+/// letters, each followed by a space, that are not a function, a Greek letter or `int`, as long as
+/// something is left after them.
+fn strip_prose_words(piece: &mut Span) {
+    let mut k = 0;
+    let mut cut = None;
+    loop {
+        while piece.chars.get(k).is_some_and(|c| c.is_whitespace()) {
+            k += 1;
+        }
+        let s = k;
+        while piece.chars.get(k).is_some_and(|c| c.is_ascii_lowercase()) {
+            k += 1;
+        }
+        let word: String = piece.chars[s..k].iter().collect();
+        let prose = word.len() >= 2
+            && piece.chars.get(k).is_some_and(|c| *c == ' ')
+            && !super::tokens::FUNCTIONS.contains(&word.as_str())
+            && super::tokens::greek(&word).is_none()
+            && !matches!(word.as_str(), "int" | "inf" | "infinity" | "pi");
+        if !prose {
+            break;
+        }
+        cut = Some(k);
+    }
+    if let Some(k) = cut
+        && piece.chars[k..].iter().any(|c| !c.is_whitespace())
+    {
+        piece.chars.drain(..k);
+        piece.pos.drain(..k);
+    }
 }
 
 /// [`split`] on a string whose characters are at line 1 (for tests and examples).

@@ -26,7 +26,8 @@ pub struct FileError {
 /// The kind of document, from its file name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
-    /// `.deriv` (and anything not recognized): plain rows, `#` comments, `n: …` headers.
+    /// `.deriv` (and anything not recognized): plain rows, `#` comments, `n: …` headers; a text
+    /// holding forum math tags (`[tex]…[/tex]`, BBCode) is read as a forum post instead.
     Deriv,
     /// `.tex`: LaTeX display environments, `% n: …` comments.
     Tex,
@@ -103,6 +104,9 @@ pub enum Item {
     Display((usize, usize)),
     /// A region of math that is not read, with the reason.
     Unread(Unread),
+    /// A new section starts at this line (a heading, `\section`, a new block comment in code): a
+    /// name stated again after it starts a new case rather than restating the old value.
+    Section(usize),
 }
 
 /// Character positions of a whole text.
@@ -187,6 +191,10 @@ fn deriv_rows(
         // Code comments' decorations (`//`, `/*`, ` * `, `*/`) are not math: derivations kept in
         // shader comments read as they are written there.
         let mut from = start;
+        let first = skip_spaces(text, start);
+        if first + 1 < end && text[first] == '/' && text[first + 1] == '*' {
+            out.push(Item::Section(pos[first].0));
+        }
         loop {
             let mut k = from;
             while k < end && (text[k] == ' ' || text[k] == '\t') {
@@ -372,7 +380,7 @@ fn math_rows(text: &[char], pos: &[(usize, usize)], out: &mut Vec<Item>) {
                         line: pos[i].0,
                         column: pos[i].1,
                         reason: format!(
-                            "\\begin{{{name}}}: an environment the reader does not know"
+                            "\\begin{{{name}}}: an environment the reader does not know (display math is read in equation, align, aligned, gathered, multline, array and the other amsmath environments)"
                         ),
                     }));
                     out.push(Item::Break);
@@ -382,6 +390,18 @@ fn math_rows(text: &[char], pos: &[(usize, usize)], out: &mut Vec<Item>) {
         }
         if let Some((_, after)) = env_name(text, i, "\\end{") {
             i = after;
+            // `\end{array}\right.`: the closing half of a brace around the rows, as below.
+            if let Some(k) = sized_delimiter(text, after, "\\right") {
+                i = k;
+            }
+            continue;
+        }
+        // `\left\{ \begin{array}`: a brace that groups the rows (the cases idiom), spanning row
+        // breaks, so no row holds both halves; it groups statements, not an expression.
+        if let Some(k) = sized_delimiter(text, i, "\\left")
+            && env_name(text, skip_spaces(text, k), "\\begin{").is_some()
+        {
+            i = k;
             continue;
         }
         if starts(text, i, "\\intertext{") || starts(text, i, "\\shortintertext{") {
@@ -402,6 +422,50 @@ fn math_rows(text: &[char], pos: &[(usize, usize)], out: &mut Vec<Item>) {
     }
     flush(&mut row, &mut rpos, out);
     out.push(Item::Break);
+}
+
+/// The index after spaces from `i`.
+fn skip_spaces(text: &[char], mut i: usize) -> usize {
+    while text.get(i).is_some_and(|c| c.is_whitespace()) {
+        i += 1;
+    }
+    i
+}
+
+/// After spaces from `i`, `\left` or `\right` (as `which` names) with its delimiter: the index
+/// after the delimiter.
+fn sized_delimiter(text: &[char], i: usize, which: &str) -> Option<usize> {
+    let i = skip_spaces(text, i);
+    if !starts(text, i, which)
+        || text
+            .get(i + which.len())
+            .is_some_and(|c| c.is_ascii_alphabetic())
+    {
+        return None;
+    }
+    let d = skip_spaces(text, i + which.len());
+    match text.get(d)? {
+        '\\' if text
+            .get(d + 1)
+            .is_some_and(|c| matches!(c, '{' | '}' | '|')) =>
+        {
+            Some(d + 2)
+        }
+        '\\' => {
+            let mut e = d + 1;
+            while text.get(e).is_some_and(|c| c.is_ascii_alphabetic()) {
+                e += 1;
+            }
+            let name: String = text[d + 1..e].iter().collect();
+            matches!(
+                name.as_str(),
+                "lbrace" | "rbrace" | "vert" | "lvert" | "rvert"
+            )
+            .then_some(e)
+        }
+        '.' | '(' | ')' | '[' | ']' | '|' => Some(d + 1),
+        _ => None,
+    }
 }
 
 /// Whether an environment is display math of its own.
@@ -442,6 +506,21 @@ fn tex_items(
             }
             i = end;
             continue;
+        }
+        if c == '\\'
+            && [
+                "chapter",
+                "section",
+                "subsection",
+                "subsubsection",
+                "paragraph",
+            ]
+            .iter()
+            .any(|s| {
+                starts(text, i + 1, s) && matches!(text.get(i + 1 + s.len()), Some('{' | '*' | '['))
+            })
+        {
+            out.push(Item::Section(pos[i].0));
         }
         if let Some((name, after)) = env_name(text, i, "\\begin{")
             && VERBATIM_ENVS.contains(&name.as_str())
@@ -559,6 +638,23 @@ fn markdown_items(
     while i < text.len() {
         let c = text[i];
         if at_line_start {
+            // An ATX heading (`## Sampling`) opens a section, unless the line is math itself.
+            let h = skip_spaces(text, i);
+            let hashes = (h..text.len()).take_while(|&k| text[k] == '#').count();
+            if (1..=6).contains(&hashes)
+                && h - i <= 3
+                && text
+                    .get(h + hashes)
+                    .is_some_and(|c| *c == ' ' || *c == '\t')
+            {
+                let eol = (h..text.len())
+                    .find(|&k| text[k] == '\n')
+                    .unwrap_or(text.len());
+                let heading: String = text[h..eol].iter().collect();
+                if !heading.contains('$') && !heading.contains("\\[") {
+                    out.push(Item::Section(pos[h].0));
+                }
+            }
             // A fence: ``` or ~~~ after up to three spaces (or a list item's indentation).
             let mut k = i;
             while k < text.len() && text[k] == ' ' && k - i < 8 {
@@ -832,6 +928,78 @@ fn notebook_markdown(text: &str) -> Result<(String, Vec<(usize, usize)>), FileEr
     Ok((md, map))
 }
 
+/// Forum markup's math tags: `[tex]` (and `[math]`, `[latex]`) set display math, `[itex]` inline.
+const BBCODE_TAGS: [(&str, bool); 4] = [
+    ("tex", true),
+    ("math", true),
+    ("latex", true),
+    ("itex", false),
+];
+
+/// The forum math tag opening at `i`: its name's length in characters and whether it is display.
+fn bbcode_tag(text: &[char], i: usize) -> Option<(&'static str, bool)> {
+    if text.get(i) != Some(&'[') {
+        return None;
+    }
+    BBCODE_TAGS.iter().copied().find(|(name, _)| {
+        let want = format!("{name}]");
+        want.chars().enumerate().all(|(k, c)| {
+            text.get(i + 1 + k)
+                .is_some_and(|t| t.to_ascii_lowercase() == c)
+        })
+    })
+}
+
+/// Whether a plain text is a forum post: it holds a math tag of forum markup (BBCode), so
+/// what lies outside the tags is prose, not rows.
+fn has_bbcode(text: &[char]) -> bool {
+    (0..text.len()).any(|i| {
+        bbcode_tag(text, i).is_some_and(|(name, _)| {
+            let close: Vec<char> = format!("[/{name}]").chars().collect();
+            text[i..].windows(close.len()).any(|w| {
+                w.iter()
+                    .zip(&close)
+                    .all(|(a, b)| a.to_ascii_lowercase() == *b)
+            })
+        })
+    })
+}
+
+/// A forum post (BBCode, as Physics Forums and phpBB write math): each `[tex]…[/tex]` is a display
+/// block, each `[itex]…[/itex]` inline math stating at most a substitution; the rest is prose.
+fn bbcode_items(text: &[char], pos: &[(usize, usize)], out: &mut Vec<Item>) {
+    let mut i = 0;
+    while i < text.len() {
+        let Some((name, display)) = bbcode_tag(text, i) else {
+            i += 1;
+            continue;
+        };
+        let start = i + name.len() + 2;
+        let close: Vec<char> = format!("[/{name}]").chars().collect();
+        let end = (start..text.len())
+            .find(|&k| {
+                text[k..].len() >= close.len()
+                    && text[k..k + close.len()]
+                        .iter()
+                        .zip(&close)
+                        .all(|(a, b)| a.to_ascii_lowercase() == *b)
+            })
+            .unwrap_or(text.len());
+        let inner: String = text[start..end].iter().collect();
+        if display {
+            math_rows(&text[start..end], &pos[start..end], out);
+        } else if inner.matches('=').count() == 1 {
+            out.push(Item::Inline(Row {
+                chars: text[start..end].to_vec(),
+                pos: pos[start..end].to_vec(),
+                latex: true,
+                display: false,
+            }));
+        }
+        i = (end + close.len()).min(text.len());
+    }
+}
+
 /// The items of a document of the given kind.
 ///
 /// # Errors
@@ -850,6 +1018,7 @@ pub fn items(text: &str, kind: Kind) -> Result<Vec<Item>, FileError> {
                 Item::Row(r) | Item::Inline(r) => r.pos.iter_mut().for_each(|p| *p = place(*p)),
                 Item::Display(p) => *p = place(*p),
                 Item::Unread(u) => (u.line, u.column) = place((u.line, u.column)),
+                Item::Section(l) => *l = place((*l, 1)).0,
                 Item::Domain(_) | Item::Break => {}
             }
         }
@@ -860,6 +1029,7 @@ pub fn items(text: &str, kind: Kind) -> Result<Vec<Item>, FileError> {
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
     match kind {
+        Kind::Deriv if has_bbcode(&chars) => bbcode_items(&chars, &pos, &mut out),
         Kind::Deriv => {
             out.push(Item::Display((1, 1)));
             deriv_rows(&chars, &pos, &lines, &mut out)?

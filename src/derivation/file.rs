@@ -79,6 +79,9 @@ pub struct Claim {
     /// How many expressions the chain was written with, read or not: a lone value (`C = 3/8`)
     /// has one, a derivation whose first rows were not read has more than it has lines.
     pub rows: usize,
+    /// The document section it stands in (a heading, `\section`, a block comment in code
+    /// starts one): a name stated again in a new section is a new case.
+    pub section: usize,
 }
 
 /// How many display blocks a document has, and what became of them.
@@ -155,6 +158,8 @@ struct Chain {
     declared: bool,
     note: Option<String>,
     display: usize,
+    /// The document section it stands in (see [`Item::Section`]).
+    section: usize,
 }
 
 /// The claim name a left side spells, if it is one, and the argument of a function it defines:
@@ -342,6 +347,9 @@ pub fn parse_document(
     // display right below it that continues it (`= \int_0^{2\pi} …`): the chain's first line.
     let mut lone: Option<Span> = None;
     let mut inline: Vec<super::document::Row> = Vec::new();
+    // Substitutions stated in annotations (`\quad\text{with } x = \cos\theta`), in plain words.
+    let mut annotated: Vec<((usize, usize), String)> = Vec::new();
+    let mut section = 0usize;
     // Per display block: whether something in it was not read, whether it holds a claim.
     let mut blocks: Vec<(bool, bool)> = Vec::new();
     let unread_at = |(line, column): (usize, usize), reason: String| Unread {
@@ -367,6 +375,10 @@ pub fn parse_document(
                 block_open = false;
                 continue;
             }
+            Item::Section(_) => {
+                section += 1;
+                continue;
+            }
             Item::Display(_) => {
                 blocks.push((false, false));
                 block_open = false;
@@ -388,6 +400,11 @@ pub fn parse_document(
             Some(Meaning::Substitution(t)) => (None, Some(format!("substitution {t}"))),
             _ => (None, None),
         };
+        if let Some(a) = &parts.annotation
+            && let Meaning::Substitution(t) = &a.meaning
+        {
+            annotated.push((a.at, t.clone()));
+        }
         for (si, st) in parts.statements.into_iter().enumerate() {
             let mut pieces = st.pieces;
             if pieces.len() == 1 {
@@ -471,13 +488,26 @@ pub fn parse_document(
             } else if matches!(head, Head::Named(..)) {
                 rels[0] = equal();
             }
-            for (rel, p) in rels.into_iter().zip(pieces) {
+            let last = pieces.len().saturating_sub(1);
+            for (j, (rel, p)) in rels.into_iter().zip(pieces).enumerate() {
                 if p.is_blank() {
                     let (l, c) = p.pos.first().copied().unwrap_or(at_pos);
-                    unread.push(unread_at(
-                        (l, c.saturating_sub(1).max(1)),
-                        format!("expected an expression after '{}'", rel.symbol),
-                    ));
+                    // Prose where the expression should be: `L = \text{area} + 1` ends the row
+                    // at the text, as an annotation.
+                    let (place, message) = match &parts.annotation {
+                        Some(a) if j == last && a.text.starts_with("\\text") => (
+                            a.at,
+                            format!(
+                                "expected an expression after '{}', found the prose '{}': a name in text is written \\mathrm{{…}}",
+                                rel.symbol, a.text
+                            ),
+                        ),
+                        _ => (
+                            (l, c.saturating_sub(1).max(1)),
+                            format!("expected an expression after '{}'", rel.symbol),
+                        ),
+                    };
+                    unread.push(unread_at(place, message));
                     if let Some(b) = blocks.last_mut() {
                         b.0 = true;
                     }
@@ -504,6 +534,11 @@ pub fn parse_document(
                 (Some(d), false) => (d.clone(), false),
                 _ => (current.clone(), given),
             };
+            // A replacement (`… \rightarrow z = u^{…}`) moves the text to a new case, as a
+            // new section does.
+            if st.becomes {
+                section += 1;
+            }
             chains.push(Chain {
                 head,
                 at: at_pos,
@@ -512,6 +547,7 @@ pub fn parse_document(
                 declared,
                 note: note.clone(),
                 display,
+                section,
             });
         }
     }
@@ -620,7 +656,11 @@ pub fn parse_document(
                     Some(v) if v != "n" => format!("{name}({v})"),
                     _ => name,
                 };
-                let continues = claims.iter().any(|c| c.name == name);
+                // A name stated again resumes or restates it within its section; in a new section
+                // (or after a replacing arrow) it is a new case.
+                let continues = claims
+                    .iter()
+                    .any(|c| c.name == name && c.section == chain.section);
                 claims.push(Claim {
                     name,
                     lines,
@@ -628,16 +668,20 @@ pub fn parse_document(
                     continues,
                     param,
                     rows,
+                    section: chain.section,
                 });
             }
-            Head::Anonymous => claims.push(Claim {
-                name: format!("line {}", chain.at.0),
-                lines,
-                domain: chain.domain,
-                continues: false,
-                param: None,
-                rows,
-            }),
+            Head::Anonymous => {
+                claims.push(Claim {
+                    name: format!("line {}", chain.at.0),
+                    lines,
+                    domain: chain.domain,
+                    continues: false,
+                    param: None,
+                    rows,
+                    section: chain.section,
+                });
+            }
             Head::Continue => match claims.last_mut() {
                 Some(c) => {
                     c.rows += rows;
@@ -694,6 +738,25 @@ pub fn parse_document(
             })
         })
         .collect();
+    // An annotation's substitution, read as the plain text `interpret` made of it.
+    let plain = Dialect {
+        latex: false,
+        ..dialect.clone()
+    };
+    let mut substitutions = substitutions;
+    substitutions.extend(annotated.into_iter().filter_map(|((line, column), t)| {
+        let (name, value) = t.split_once('=')?;
+        let name = name.trim().to_string();
+        (name != "n").then_some(())?;
+        Some(Substitution {
+            line,
+            column,
+            value: parse_expr_in(value.trim(), &plain).ok()?,
+            text: t.clone(),
+            name,
+        })
+    }));
+    substitutions.sort_by_key(|s| (s.line, s.column));
     if claims.is_empty() && unread.is_empty() {
         unread.push(unread_at(
             (0, 0),

@@ -110,8 +110,7 @@ use super::tokens::{FUNCTIONS, Tok, is_differential, tokenize};
 /// A lower limit and the variable it names, if it names one (`{t=0}`).
 struct LowerLimit(Option<String>, Ast);
 
-const INFINITE: &str =
-    "infinite bounds are not supported: the lobes' integrals are over finite intervals";
+const INFINITE: &str = "infinite bounds are not supported: the lobes' integrals are over finite intervals (substitute to a finite interval, e.g. x = t/(1 − t), to have it checked)";
 
 /// The deepest nesting the parser accepts (each level is a recursion).
 pub const MAX_DEPTH: usize = 200;
@@ -931,6 +930,13 @@ impl Parser {
             self.expect('_')?;
             let LowerLimit(v1, lo) = self.lower_limit()?;
             (v1.or(v2), lo, hi)
+        } else if self.eat('[') {
+            // ∫[a, b] f dx: the interval written after the sign, as code comments write it.
+            let lo = self.expr()?;
+            self.expect(',')?;
+            let hi = self.expr()?;
+            self.expect(']')?;
+            (None, lo, hi)
         } else {
             return Err(ParseError {
                 column: col,
@@ -1140,6 +1146,8 @@ pub fn parse_expr_in(src: &str, dialect: &Dialect) -> Result<Ast, ParseError> {
     let mut toks = tokenize(src, dialect.latex)?;
     if dialect.latex {
         join_claim_words(&mut toks, dialect.claims.iter().chain(&dialect.words));
+    } else {
+        glue_divisors(&mut toks, src);
     }
     let mut p = Parser {
         toks,
@@ -1155,6 +1163,37 @@ pub fn parse_expr_in(src: &str, dialect: &Dialect) -> Result<Ast, ParseError> {
         return Err(p.err("an operator or the end of the line"));
     }
     Ok(e)
+}
+
+/// In plain text a number glued to the name after a slash is the divisor whole: `1/2π` is
+/// 1/(2π) and `sinθ/4π` is sinθ/(4π), as code comments and notes mean them (with a space,
+/// `1/2 π`, it stays (1/2)·π). Only the one name right after the number is taken.
+fn glue_divisors(toks: &mut Vec<(Tok, usize)>, src: &str) {
+    let chars: Vec<char> = src.chars().collect();
+    let mut k = 0;
+    while k + 2 < toks.len() {
+        let glued = toks[k].0 == Tok::Sym('/')
+            && matches!(toks[k + 1].0, Tok::Num(_))
+            && matches!(&toks[k + 2].0, Tok::Ident(v)
+                if !FUNCTIONS.contains(&v.as_str()) && !is_differential(v))
+            && {
+                // The number's text ends right where the name begins.
+                let start = toks[k + 1].1.saturating_sub(1);
+                let end = (start..chars.len())
+                    .find(|&j| !(chars[j].is_ascii_digit() || chars[j] == '.'))
+                    .unwrap_or(chars.len());
+                end > start && end + 1 == toks[k + 2].1 && !chars[end].is_whitespace()
+            }
+            && !matches!(toks.get(k + 3).map(|t| &t.0), Some(Tok::Sym('^' | '(')));
+        if glued {
+            let (c1, c2) = (toks[k + 1].1, toks[k + 2].1);
+            toks.insert(k + 1, (Tok::Sym('('), c1));
+            toks.insert(k + 4, (Tok::Sym(')'), c2));
+            k += 5;
+        } else {
+            k += 1;
+        }
+    }
 }
 
 /// p/q as an exact decimal when q = 2^a·5^b (every literal the parser reads is one).

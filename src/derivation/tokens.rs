@@ -357,7 +357,7 @@ impl Lexer<'_> {
             self.push(Tok::Ident(w.to_string()), col);
             return Ok(());
         }
-        // Bare Greek names in plain text only: LaTeX spells them as commands, and `nu` there is n·u.
+        // Bare Greek names in plain text.
         if !self.latex
             && let Some(g) = greek(w)
         {
@@ -400,6 +400,25 @@ impl Lexer<'_> {
         {
             let v = greek(rest).unwrap_or(rest);
             self.push(Tok::Ident(format!("d{v}")), col);
+            return Ok(());
+        }
+        // A Greek name without its backslash (`^{pi/2}`, as forum posts and quick notes write
+        // it) means the letter: TeX would set the product p·i, which no one writes as a word. The
+        // two-letter names that are as likely a product of two variables (n·u, m·u, x·i) and
+        // the short ones that are plausible products (e·t·a, c·h·i) are refused instead.
+        if self.latex
+            && let Some(g) = greek(w)
+        {
+            if ["nu", "mu", "xi", "eta", "chi"].contains(&w) {
+                let spaced: String = w.chars().map(String::from).collect::<Vec<_>>().join(" ");
+                return Err(err(
+                    col,
+                    format!(
+                        "'{w}' is the product {spaced} in LaTeX, or the letter {g} without its backslash: write \\{w} for {g}, or {spaced} for the product"
+                    ),
+                ));
+            }
+            self.push(Tok::Ident(g.to_string()), col);
             return Ok(());
         }
         if self.latex {
@@ -541,9 +560,16 @@ impl Lexer<'_> {
                         lookup("|").map_or("a norm is outside the language", |c| c.why)
                     ),
                 )),
+                '%' => Err(err(
+                    col,
+                    "'\\%' is a literal character (a percent sign), not math the checker reads: write the fraction (5\\% is 5/100)"
+                        .to_string(),
+                )),
                 other => Err(err(
                     col,
-                    format!("'\\{other}' is a literal character, not math the checker reads"),
+                    format!(
+                        "'\\{other}' is a literal character, not math the checker reads: leave it out of the formula"
+                    ),
                 )),
             };
         }
@@ -665,7 +691,7 @@ impl Lexer<'_> {
                         return Err(err(
                             col,
                             format!(
-                                "'\\{name}{{{inner}}}': a font names a symbol (\\mathrm{{d}}, \\mathit{{BRDF}}); around an expression or a number it is not read"
+                                "'\\{name}{{{inner}}}': a font names a symbol (\\mathrm{{d}}, \\mathit{{BRDF}}); around an expression or a number it is not read: write {inner} without the font"
                             ),
                         ));
                     } else if inner.starts_with('\\') || inner.chars().count() <= 1 {
@@ -856,6 +882,22 @@ impl Lexer<'_> {
             if is_greek(c) {
                 self.push(Tok::Ident(canonical_letter(c).to_string()), col);
                 self.i += 1;
+                // θmax, φmin in plain text: the letter with a label, as θ_max (code comments
+                // cannot write the subscript).
+                if !self.latex {
+                    for label in ["max", "min"] {
+                        if starts_with_at(self.chars, self.i, label)
+                            && !self
+                                .chars
+                                .get(self.i + 3)
+                                .is_some_and(|c| c.is_alphanumeric())
+                        {
+                            self.push(Tok::Sym('_'), col + 1);
+                            self.push(Tok::Ident(label.into()), col + 1);
+                            self.i += 3;
+                        }
+                    }
+                }
                 continue;
             }
             if !self.latex

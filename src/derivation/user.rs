@@ -319,6 +319,8 @@ struct Flat<'a> {
     lone: bool,
     /// Whether it states its name's value again after other claims (see [`Start::Restates`]).
     restates: bool,
+    /// The document section of its claim.
+    section: usize,
 }
 
 /// Checks every line of a parsed file.
@@ -370,6 +372,7 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                 cfg: k,
                 lone: c.rows == 1,
                 restates: i == 0 && start[ci] == Start::Restates,
+                section: c.section,
             });
             claim_of.push(ci);
         }
@@ -411,7 +414,7 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
     // Per scope, the names defined more than once whose value there is the one stated last
     // before (not one that solves the scope's equations): a relation in one may mean a case the
     // text did not write down.
-    let redefined: Vec<BTreeMap<&str, Vec<usize>>> = scope_keys
+    let redefined: Vec<BTreeMap<&str, Vec<(usize, usize)>>> = scope_keys
         .iter()
         .map(|key| {
             versions
@@ -422,7 +425,9 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
                 .map(|(name, vs)| {
                     (
                         *name,
-                        vs.iter().map(|&v| f.claims[v].lines[0].line).collect(),
+                        vs.iter()
+                            .map(|&v| (f.claims[v].lines[0].line, f.claims[v].section))
+                            .collect(),
                     )
                 })
                 .collect()
@@ -982,7 +987,7 @@ fn step(
     domain: &Domain,
     prec: u32,
     defs: &HashMap<String, Ast>,
-    redefined: &BTreeMap<&str, Vec<usize>>,
+    redefined: &BTreeMap<&str, Vec<(usize, usize)>>,
     subs: &[Substitution],
     opt: &Options,
     cache: &NumericCache,
@@ -1096,8 +1101,19 @@ fn step(
         // A symbol the text defines for several cases (r₂ for one density, then another) may,
         // in a relation outside its own chains, mean a case whose definition the text left out
         // ("the same steps give cos θ = 1 − r₂").
-        if let Some((name, at)) = redefined.iter().find(|(name, _)| {
+        // Not when the step's own section states the name once, before it: that is the case
+        // it means.
+        let settled = |at: &[(usize, usize)]| {
+            let here: Vec<usize> = at
+                .iter()
+                .filter(|(_, s)| *s == flat[k].section)
+                .map(|(l, _)| *l)
+                .collect();
+            matches!(here[..], [l] if l <= flat[k].line.line)
+        };
+        if let Some((name, at)) = redefined.iter().find(|(name, at)| {
             flat[k].claim != **name
+                && !settled(at)
                 && (mentions(&flat[a].line.ast, name) || mentions(&flat[k].line.ast, name))
         }) {
             return Verdict::Undecided {
@@ -1106,7 +1122,7 @@ fn step(
                     "false if {name} is the one in force here, but the text defines {name} {} times (lines {}): if this line means another case, state its definition before it",
                     at.len(),
                     at.iter()
-                        .map(ToString::to_string)
+                        .map(|(l, _)| l.to_string())
                         .collect::<Vec<_>>()
                         .join(", ")
                 ),
