@@ -37,7 +37,7 @@ use serde::{Deserialize, Serialize};
 
 pub use error::{Error, Result};
 pub use exponent::{Exponent, MAX_EXACT_N, MAX_REAL_N, checked_range, parse_range};
-pub use rounded::{Quantity, binary, digits, factor_digits};
+pub use rounded::{EXACT_BINARY_LIMIT, Quantity, binary, digits, factor_digits};
 pub use value::{Energy, Factor};
 
 /// A specular lobe, normalized at L = N (docs/math.md, § The four lobes).

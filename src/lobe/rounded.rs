@@ -63,9 +63,17 @@ pub fn digits(lobe: Lobe, quantity: Quantity, n: &Exponent, digits: u64) -> Resu
     })
 }
 
+/// The largest |n| whose f32/f64 rounding goes through the exact value (see [`binary`]).
+pub const EXACT_BINARY_LIMIT: u64 = 256;
+
 /// E(n) or F(n) correctly rounded to f32 or f64 (returned in an f64; exact for f32), through the
 /// same evaluators as [`digits`] and Ziv's loop of [`crate::numeric::binary::round_binary`]: the constant
 /// a shader should carry.
+///
+/// Small integer n go through the exact value; from |n| > [`EXACT_BINARY_LIMIT`] on, through the
+/// real-n enclosure, whose cost does not grow with n: the exact value of Blinn–Phong carries
+/// 2^(−n/2) with n/2 bits, all but the first few dozen below the last bit of an f64, so a table to
+/// 10⁶ would cost time quadratic in its length. Both are enclosures; they give the same rounding.
 ///
 /// ```
 /// use brdfnorm::lobe::{Exponent, Lobe, Quantity, binary};
@@ -82,7 +90,9 @@ pub fn binary(
     n: &Exponent,
     target: crate::numeric::binary::Binary,
 ) -> Result<f64> {
-    if let Ok(k) = n.exact_integer() {
+    if let Ok(k) = n.exact_integer()
+        && k.unsigned_abs() <= EXACT_BINARY_LIMIT
+    {
         return with_exact(lobe, quantity, k, |v| {
             crate::numeric::binary::round_binary(target, |p| Ok(exact_approx(v, p)))
         });
