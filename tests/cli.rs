@@ -649,3 +649,54 @@ fn doc_works_from_any_directory() {
         assert_eq!(bench, committed, "from {}", cwd.display());
     }
 }
+
+#[test]
+fn a_constant_or_table_takes_the_name_given() {
+    let o = brdfnorm(&[
+        "factor",
+        "blinn-phong-brdf",
+        "--n",
+        "1/3",
+        "--format",
+        "glsl",
+        "--name",
+        "SPEC_NORM",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("const float SPEC_NORM = "),
+        "{}",
+        stdout(&o)
+    );
+    let o = brdfnorm(&[
+        "factor",
+        "phong",
+        "--table",
+        "0..=3",
+        "--format",
+        "hlsl",
+        "--name",
+        "PhongTable",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("PhongTable["), "{}", stdout(&o));
+    // Without --name, 1/3 and 1.3 no longer share one.
+    let name = |n: &str| {
+        let o = brdfnorm(&["factor", "blinn-phong-brdf", "--n", n, "--format", "glsl"]);
+        stdout(&o)
+            .lines()
+            .find_map(|l| {
+                l.strip_prefix("const float ")
+                    .map(|r| r.split(' ').next().unwrap().to_string())
+            })
+            .unwrap()
+    };
+    assert_ne!(name("1/3"), name("1.3"));
+    // A name no shader accepts: one line, exit 2.
+    let o = brdfnorm(&[
+        "factor", "phong", "--n", "3", "--format", "glsl", "--name", "3x",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+    assert!(stderr(&o).starts_with("brdfnorm: "), "{}", stderr(&o));
+}

@@ -81,7 +81,35 @@ fn literals_read_back_as_the_rounded_values() {
         }
     }
     assert_eq!(shader::literal32(1.0), "1.0");
-    assert_eq!(shader::identifier(Lobe::Phong, "-1/2"), "PHONG_NORM_M1_2");
+    assert_eq!(
+        shader::identifier(Lobe::Phong, &rug::Rational::from((-1, 2))),
+        "PHONG_NORM_M1_OVER_2"
+    );
+}
+
+#[test]
+fn every_exponent_has_its_own_name_and_every_spelling_the_same() {
+    // The collision: n = 1/3 and n = 1.3 were both BLINN_PHONG_BRDF_NORM_1_3.
+    let name = |n: &str| {
+        let e: brdfnorm::lobe::Exponent = n.parse().unwrap();
+        shader::identifier(Lobe::BlinnPhongBrdf, e.value())
+    };
+    let typed = [
+        "1/3", "1.3", "1e-3", "-2", "2", "13/10", "0.5", "1/2", "-0.5", "10/3",
+    ];
+    let mut seen: std::collections::BTreeMap<String, rug::Rational> = Default::default();
+    for n in typed {
+        let e: brdfnorm::lobe::Exponent = n.parse().unwrap();
+        let id = name(n);
+        assert!(shader::valid_identifier(&id), "{id}");
+        if let Some(v) = seen.insert(id.clone(), e.value().clone()) {
+            assert_eq!(&v, e.value(), "{id} names two exponents");
+        }
+    }
+    assert_eq!(name("1.3"), name("13/10"));
+    assert_eq!(name("0.5"), name("1/2"));
+    assert_ne!(name("1/3"), name("1.3"));
+    assert_ne!(name("0.5"), name("-0.5"));
 }
 
 #[test]

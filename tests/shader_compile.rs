@@ -71,7 +71,7 @@ fn constants_compile(format: Format, compile: fn(&str, &str) -> Module) {
     for (lobe, n) in LOBES_AND_NS {
         let e: Exponent = n.parse().unwrap();
         let c = constant_for(lobe, n, &e).unwrap();
-        let id = identifier(lobe, n);
+        let id = identifier(lobe, e.value());
         let text = shader::constant(Target::new(format, Binary::F32).unwrap(), &c);
         let m = compile(&text, &id);
         validate(&m, &format!("{format:?} {lobe} n = {n}"));

@@ -90,6 +90,17 @@ fn range(s: &str) -> Result<Range, brdfnorm::lobe::Error> {
     parse_range(s).map(|(a, b)| Range(a, b))
 }
 
+/// A name every shader language and Rust accept for a constant.
+fn shader_name(s: &str) -> Result<String, String> {
+    if brdfnorm::report::shader::valid_identifier(s) {
+        Ok(s.to_string())
+    } else {
+        Err(format!(
+            "'{s}' is not a name a shader accepts: letters, digits and _, not starting with a digit"
+        ))
+    }
+}
+
 fn exponent(s: &str) -> Result<Exponent, brdfnorm::lobe::Error> {
     s.parse()
 }
@@ -407,6 +418,10 @@ pub enum Command {
         /// A lookup table for the integer exponents A..=B instead of one constant.
         #[arg(long, value_name = "A..=B", conflicts_with = "n", allow_hyphen_values = true, value_parser = range)]
         table: Option<Range>,
+        /// The name of the emitted constant or array (default: made from the lobe and the exact
+        /// exponent, e.g. BLINN_PHONG_BRDF_NORM_1_OVER_3 for n = 1/3).
+        #[arg(long, requires = "format", value_parser = shader_name)]
+        name: Option<String>,
     },
     /// The error of common approximations of F(n) (e.g. (n+8)/(8π)) against the exact factor:
     /// the largest over- and underestimate with the exponent where each occurs and a table, or

@@ -2,8 +2,6 @@
 //! the sampling and the rendering live in the library; what is here is which call each flag
 //! makes and where the output goes.
 
-use std::io::Write;
-
 use brdfnorm::derivation::{builtin, check, document, domain, file, user};
 use brdfnorm::lobe::{Exponent, Lobe, Quantity, checked_range, closed, constants};
 use brdfnorm::report::{self, bundle, shader, site, studies};
@@ -33,7 +31,7 @@ pub fn run(command: Command) -> Result<u8> {
                 report::json_pretty(&r)
             } else {
                 report::verify_text(&r)
-            });
+            })?;
             Ok(u8::from(!r.passed()))
         }
         Command::Derive {
@@ -62,7 +60,7 @@ pub fn run(command: Command) -> Result<u8> {
                 DeriveFormat::Markdown => report::derive_markdown(&r, range, at),
                 DeriveFormat::Latex => report::derive_latex(&r, range, at),
                 DeriveFormat::Text => report::derive_text(&r, range, at),
-            });
+            })?;
             Ok(u8::from(!r.holds))
         }
         Command::Check {
@@ -144,7 +142,7 @@ pub fn run(command: Command) -> Result<u8> {
                     .map(|(r, t)| report::check_text(r, t, skip_unreadable))
                     .collect();
                 parts.join("\n")
-            });
+            })?;
             // A file none of whose math could be read was not read at all.
             let nothing_read = reports
                 .iter()
@@ -193,7 +191,7 @@ pub fn run(command: Command) -> Result<u8> {
                     points.len(),
                     out.display()
                 )
-            });
+            })?;
             Ok(0)
         }
         Command::Albedo {
@@ -237,7 +235,7 @@ pub fn run(command: Command) -> Result<u8> {
                     report::json_pretty(&verdicts)
                 } else {
                     studies::maximum_text(&verdicts)
-                });
+                })?;
                 return Ok(u8::from(!verdicts.iter().all(|v| v.holds)));
             }
             let lobe = Lobe::from(lobe.expect("clap requires LOBE without --check-max"));
@@ -287,7 +285,7 @@ pub fn run(command: Command) -> Result<u8> {
                 report::json_pretty(&rows)
             } else {
                 studies::albedo_text(lobe, &n.to_string(), digits, &rows)
-            });
+            })?;
             Ok(0)
         }
         Command::Doc {
@@ -315,7 +313,7 @@ pub fn run(command: Command) -> Result<u8> {
                 "wrote {} pages under {}\n",
                 pages.len(),
                 out.display()
-            ));
+            ))?;
             Ok(0)
         }
         Command::Approx { lobe, n, json } => {
@@ -329,7 +327,7 @@ pub fn run(command: Command) -> Result<u8> {
                     report::json_pretty(&analyses)
                 } else {
                     studies::approximations_text(&analyses)
-                });
+                })?;
                 return Ok(0);
             };
             let ns: Vec<Exponent> = match n {
@@ -357,7 +355,7 @@ pub fn run(command: Command) -> Result<u8> {
                 report::json_pretty(&rows)
             } else {
                 studies::errors_at_text(lobe, &rows)
-            });
+            })?;
             Ok(0)
         }
         Command::Stability { lobes, out, json } => {
@@ -373,7 +371,7 @@ pub fn run(command: Command) -> Result<u8> {
                 report::json_pretty(&rows)
             } else {
                 studies::stability_text(&rows)
-            });
+            })?;
             Ok(0)
         }
         Command::Factor {
@@ -385,6 +383,7 @@ pub fn run(command: Command) -> Result<u8> {
             format,
             ty,
             table,
+            name,
         } => {
             let lobe = Lobe::from(lobe);
             let ty = ty.into();
@@ -401,14 +400,20 @@ pub fn run(command: Command) -> Result<u8> {
                 let progress = spinner(format!("rounding {} constants", b - a + 1), false);
                 let rows = constants::table(lobe, a, b);
                 progress.finish_and_clear();
-                print_out(&shader::table(target, lobe, a, &rows?));
+                print_out(&shader::table_named(
+                    target,
+                    lobe,
+                    a,
+                    &rows?,
+                    name.as_deref(),
+                ))?;
                 return Ok(0);
             }
             let n = n.expect("clap requires --n without --table");
             if let Some(format) = format {
                 let target = shader::Target::new(format, ty)?;
                 let c = constants::constant_for(lobe, &n.to_string(), &n)?;
-                print_out(&shader::constant(target, &c));
+                print_out(&shader::constant_named(target, &c, name.as_deref()))?;
                 return Ok(0);
             }
             let line = if exact {
@@ -429,14 +434,14 @@ pub fn run(command: Command) -> Result<u8> {
                 progress.finish_and_clear();
                 d?.to_string()
             };
-            print_out(&(line + "\n"));
+            print_out(&(line + "\n"))?;
             Ok(0)
         }
         Command::Completions { shell } => {
             let mut buf = Vec::new();
             let shell: clap_complete::Shell = shell.into();
             clap_complete::generate(shell, &mut Cli::command(), "brdfnorm", &mut buf);
-            print_out(&String::from_utf8_lossy(&buf));
+            print_out(&String::from_utf8_lossy(&buf))?;
             Ok(0)
         }
         Command::Man => {
@@ -444,13 +449,12 @@ pub fn run(command: Command) -> Result<u8> {
             clap_mangen::Man::new(Cli::command())
                 .render(&mut buf)
                 .expect("writing into memory cannot fail");
-            print_out(&String::from_utf8_lossy(&buf));
+            print_out(&String::from_utf8_lossy(&buf))?;
             Ok(0)
         }
     }
 }
 
-/// Writes to standard output; a closed pipe (e.g. `| head`) is not an error worth a panic.
 /// `albedo LOBE --table`: the exponents (a list, one, or an integer range), K from `--angles`,
 /// the table to stdout or, atomically, to `out`.
 fn compensation_table(
@@ -505,6 +509,9 @@ fn compensation_table(
     if !format.is_text() && out.is_none() {
         return Err(Error::BinaryToTerminal { format: "exr" });
     }
+    if let Some(path) = out {
+        report::files::check_output_path(path)?;
+    }
     let quantity = if ratio {
         Quantity::Ratio
     } else {
@@ -516,19 +523,14 @@ fn compensation_table(
     let bytes = report::compensation::render(&t?, format)?;
     match out {
         Some(path) => {
-            let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
-            let name = path
-                .file_name()
-                .and_then(|f| f.to_str())
-                .ok_or_else(|| report::Error::NotAFileName(path.to_path_buf()))?;
-            report::files::write_atomic(dir.unwrap_or(std::path::Path::new(".")), name, &bytes)?;
+            report::files::write_file(path, &bytes)?;
         }
-        None => print_out(&String::from_utf8_lossy(&bytes)),
+        None => print_out(&String::from_utf8_lossy(&bytes))?,
     }
     Ok(0)
 }
 
-fn print_out(s: &str) {
-    let mut out = std::io::stdout().lock();
-    let _ = out.write_all(s.as_bytes()).and_then(|()| out.flush());
+/// Writes to standard output: an error is reported, a closed pipe (`| head`) ends quietly.
+fn print_out(s: &str) -> Result<(), report::Error> {
+    report::files::write_stdout(s.as_bytes())
 }

@@ -36,6 +36,7 @@ pub fn constant_for(lobe: Lobe, typed: &str, n: &Exponent) -> Result<Constant> {
     Ok(Constant {
         lobe,
         n: typed.trim().to_string(),
+        value: n.value().clone(),
         f32: f32v,
         f64: f64v,
         exact,
@@ -77,6 +78,9 @@ pub struct Constant {
     pub lobe: Lobe,
     /// The exponent as typed.
     pub n: String,
+    /// The exponent's exact value (what the constant's name is made from).
+    #[serde(skip)]
+    pub value: rug::Rational,
     /// F(n) correctly rounded to f32.
     pub f32: f32,
     /// F(n) correctly rounded to f64.

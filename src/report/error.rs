@@ -11,6 +11,16 @@ pub enum Error {
     /// An output page whose path has no file name (an internal failure).
     #[error("{0}: not a file name")]
     NotAFileName(PathBuf),
+    /// An output file in a directory that does not exist (bad input, found before any work).
+    #[error("cannot write into {0}: no such directory")]
+    MissingDirectory(PathBuf),
+    /// An output file's path that names a directory (bad input).
+    #[error("cannot write {0}: it is a directory, not a file")]
+    NotAFile(PathBuf),
+    /// Standard output could not be written (a full disk behind a redirection): an internal
+    /// failure. A closed pipe is not one.
+    #[error("cannot write to standard output: {0}")]
+    Stdout(#[source] std::io::Error),
     /// A directory that cannot be created or a file that cannot be written.
     #[error("cannot write {path}: {source}")]
     Write {
@@ -48,10 +58,26 @@ pub enum Error {
 
 impl Error {
     /// Whether the failure lies in what was asked (exit 2) rather than in the computation
-    /// (exit 1). Writing into an unwritable place is the user's to fix, so it counts as input.
+    /// (exit 1). An output place the user cannot write to (no permission, a read-only
+    /// filesystem, a missing directory) is the user's to fix, so it counts as input; a failure
+    /// while writing (ENOSPC, EIO) does not.
     pub fn is_bad_input(&self) -> bool {
+        use std::io::ErrorKind as K;
         match self {
-            Error::NotADirectory(_) | Error::Write { .. } | Error::WgslHasNoF64 => true,
+            Error::Write { source, .. } => matches!(
+                source.kind(),
+                K::PermissionDenied
+                    | K::ReadOnlyFilesystem
+                    | K::NotFound
+                    | K::NotADirectory
+                    | K::IsADirectory
+                    | K::InvalidFilename
+            ),
+            Error::Stdout(_) => false,
+            Error::NotADirectory(_)
+            | Error::MissingDirectory(_)
+            | Error::NotAFile(_)
+            | Error::WgslHasNoF64 => true,
             Error::BenchData(_) => true,
             Error::NotAFileName(_)
             | Error::Chart(_)

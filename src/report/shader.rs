@@ -63,18 +63,42 @@ pub fn literal64(v: f64) -> String {
     }
 }
 
-/// `BLINN_PHONG_BRDF_NORM_37`; a negative or fractional n is spelled with `M` and `_`.
-pub fn identifier(lobe: Lobe, n: &str) -> String {
-    let n: String = n
-        .trim()
-        .chars()
-        .map(|c| match c {
-            '-' => 'M',
-            c if c.is_ascii_alphanumeric() => c.to_ascii_uppercase(),
-            _ => '_',
-        })
-        .collect();
-    format!("{}_NORM_{n}", lobe.name().to_uppercase().replace('-', "_"))
+/// The constant's name, made from the exponent's exact value so that two exponents never share
+/// one and two spellings of one exponent (`0.5`, `1/2`) give the same: `BLINN_PHONG_BRDF_NORM_37`,
+/// `…_NORM_M2` for −2, `…_NORM_1_OVER_3` for 1/3, `…_NORM_13_OVER_10` for 1.3.
+///
+/// ```
+/// use brdfnorm::lobe::Lobe;
+/// use brdfnorm::report::shader::identifier;
+/// use rug::Rational;
+/// let id = |n: Rational| identifier(Lobe::BlinnPhongBrdf, &n);
+/// assert_eq!(id(Rational::from(37)), "BLINN_PHONG_BRDF_NORM_37");
+/// assert_eq!(id(Rational::from((1, 3))), "BLINN_PHONG_BRDF_NORM_1_OVER_3");
+/// assert_eq!(id(Rational::from((13, 10))), "BLINN_PHONG_BRDF_NORM_13_OVER_10");
+/// assert_eq!(id(Rational::from((-1, 1000))), "BLINN_PHONG_BRDF_NORM_M1_OVER_1000");
+/// ```
+pub fn identifier(lobe: Lobe, n: &rug::Rational) -> String {
+    let sign = if n.cmp0().is_lt() { "M" } else { "" };
+    let p = n.numer().clone().abs();
+    let value = if *n.denom() == 1 {
+        format!("{sign}{p}")
+    } else {
+        format!("{sign}{p}_OVER_{}", n.denom())
+    };
+    format!(
+        "{}_NORM_{value}",
+        lobe.name().to_uppercase().replace('-', "_")
+    )
+}
+
+/// Whether `name` can name a constant in every target language: an ASCII letter or `_`, then
+/// letters, digits and `_`, and not only underscores.
+pub fn valid_identifier(name: &str) -> bool {
+    let mut cs = name.chars();
+    cs.next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && name.chars().any(|c| c != '_')
 }
 
 fn formula(lobe: Lobe) -> &'static str {
@@ -127,10 +151,15 @@ impl Target {
     }
 }
 
-/// The constant in the target's format and precision.
+/// The constant in the target's format and precision, named by [`identifier`].
 pub fn constant(target: Target, c: &Constant) -> String {
+    constant_named(target, c, None)
+}
+
+/// [`constant`] with the name chosen (`--name`; check it with [`valid_identifier`]).
+pub fn constant_named(target: Target, c: &Constant, name: Option<&str>) -> String {
     let Target { format, ty } = target;
-    let id = identifier(c.lobe, &c.n);
+    let id = name.map_or_else(|| identifier(c.lobe, &c.value), str::to_string);
     let (l32, l64) = (literal32(c.f32), literal64(c.f64));
     let f64 = ty == Binary::F64;
     match format {
@@ -148,12 +177,27 @@ pub fn constant(target: Target, c: &Constant) -> String {
     }
 }
 
-/// A lookup table F(a), …, F(b) in the target's format: index i holds n = a + i.
+/// A lookup table F(a), …, F(b) in the target's format: index i holds n = a + i; the array is
+/// `<LOBE>_NORM`.
 pub fn table(target: Target, lobe: Lobe, a: i64, rows: &[(f32, f64)]) -> String {
+    table_named(target, lobe, a, rows, None)
+}
+
+/// [`table`] with the array's name chosen (`--name`).
+pub fn table_named(
+    target: Target,
+    lobe: Lobe,
+    a: i64,
+    rows: &[(f32, f64)],
+    name: Option<&str>,
+) -> String {
     let Target { format, ty } = target;
     let len = rows.len();
     let b = a + len as i64 - 1;
-    let name = format!("{}_NORM", lobe.name().to_uppercase().replace('-', "_"));
+    let name = name.map_or_else(
+        || format!("{}_NORM", lobe.name().to_uppercase().replace('-', "_")),
+        str::to_string,
+    );
     let f64 = ty == Binary::F64;
     let lits: Vec<String> = rows
         .iter()
