@@ -5,12 +5,13 @@
 
 use serde::Serialize;
 
+use super::Result;
 use super::shader::literal32;
-use super::{Error, Result};
 use crate::albedo::compensation::{Quantity, Table};
 
 /// An output format of `albedo --table`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
     /// One JSON document: the grid, the exponents and the rows.
@@ -24,13 +25,17 @@ pub enum Format {
     /// A WGSL array and `fn NAME(row: u32, mu: f32) -> f32`.
     Wgsl,
     /// A 32-bit float OpenEXR image, R = G = B = the entry.
+    #[cfg(feature = "charts")]
     Exr,
 }
 
 impl Format {
     /// Whether the output is text (everything but EXR).
     pub fn is_text(self) -> bool {
-        self != Format::Exr
+        #[cfg(feature = "charts")]
+        return self != Format::Exr;
+        #[cfg(not(feature = "charts"))]
+        true
     }
 }
 
@@ -155,12 +160,15 @@ pub fn render(t: &Table, format: Format) -> Result<Vec<u8>> {
                 lines("f", false)
             )
         }
+        #[cfg(feature = "charts")]
         Format::Exr => return exr(t),
     };
     Ok(text.into_bytes())
 }
 
+#[cfg(feature = "charts")]
 fn exr(t: &Table) -> Result<Vec<u8>> {
+    use super::Error;
     let (w, h) = (t.mu.len() as u32, t.values.len() as u32);
     let pixels: Vec<f32> = t
         .values

@@ -34,6 +34,7 @@ pub enum Error {
     #[error("bench data: {0}")]
     BenchData(#[source] serde_json::Error),
     /// A chart could not be drawn (an internal failure).
+    #[cfg(feature = "charts")]
     #[error(transparent)]
     Chart(#[from] super::chart::ChartError),
     /// An image could not be encoded (an internal failure).
@@ -79,10 +80,9 @@ impl Error {
             | Error::NotAFile(_)
             | Error::WgslHasNoF64 => true,
             Error::BenchData(_) => true,
-            Error::NotAFileName(_)
-            | Error::Chart(_)
-            | Error::Image(_)
-            | Error::BuiltinDerivation(_) => false,
+            #[cfg(feature = "charts")]
+            Error::Chart(_) => false,
+            Error::NotAFileName(_) | Error::Image(_) | Error::BuiltinDerivation(_) => false,
             Error::Lobe(e) => e.is_bad_input(),
             Error::Albedo(e) => e.is_bad_input(),
             Error::Study(e) => e.is_bad_input(),

@@ -1,6 +1,8 @@
 //! Text rendering of reports (JSON comes from their `Serialize` impls).
 
+#[cfg(feature = "charts")]
 pub mod bundle;
+#[cfg(feature = "charts")]
 pub mod chart;
 pub mod command_table;
 pub mod compensation;
@@ -8,6 +10,7 @@ mod error;
 pub mod files;
 pub mod latex;
 pub mod shader;
+#[cfg(feature = "docs")]
 pub mod site;
 pub mod studies;
 pub mod typeset;

@@ -11,7 +11,8 @@ use crate::lobe::constants::Constant;
 use crate::numeric::binary::Binary;
 
 /// An output format of `brdfnorm factor`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
     /// The f32 value alone.
