@@ -700,3 +700,44 @@ fn a_constant_or_table_takes_the_name_given() {
     assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
     assert!(stderr(&o).starts_with("brdfnorm: "), "{}", stderr(&o));
 }
+
+#[test]
+fn negative_and_fractional_arguments_get_their_own_answers() {
+    // A negative angle reaches the angle check (not clap's "unexpected argument").
+    let o = brdfnorm(&["albedo", "phong", "--n", "3", "--angles", "-5"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert!(
+        e.contains("-5") && !e.contains("unexpected argument"),
+        "{e}"
+    );
+    // An exponent where no approximation applies is an error that says where they apply, not
+    // a header with nothing under it.
+    for json in [false, true] {
+        let mut args = vec!["approx", "blinn-phong-brdf", "--n=-2"];
+        if json {
+            args.push("--json");
+        }
+        let o = brdfnorm(&args);
+        assert_eq!(o.status.code(), Some(2), "{}", stdout(&o));
+        assert!(stdout(&o).is_empty(), "{}", stdout(&o));
+        let e = stderr(&o);
+        assert!(
+            e.starts_with("brdfnorm: no approximation of blinn-phong-brdf applies at n = -2"),
+            "{e}"
+        );
+    }
+    // A decimal step is exact: 0.3 three times is 0.9, printed as 0.9.
+    let o = brdfnorm(&[
+        "albedo",
+        "phong",
+        "--check-max",
+        "--n",
+        "0..=1",
+        "--step",
+        "0.3",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("0..=0.9 "), "{}", stdout(&o));
+}

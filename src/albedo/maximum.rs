@@ -40,6 +40,8 @@ pub const MAX_POINTS: usize = 100_000;
 /// assert!(exponents(&r(-1, 1), &r(3, 1), &r(1, 1)).is_err());
 /// assert!(exponents(&r(0, 1), &r(5000, 1), &r(1, 1)).is_err());
 /// assert!(exponents(&r(0, 1), &r(1, 1), &r(0, 1)).is_err());
+/// // A decimal step is exact, and each exponent the nearest double: 0.3 · 3 is 0.9.
+/// assert_eq!(exponents(&r(0, 1), &r(1, 1), &r(3, 10)).unwrap(), [0.0, 0.3, 0.6, 0.9]);
 /// ```
 pub fn exponents(start: &Rational, end: &Rational, step: &Rational) -> Result<Vec<f64>> {
     let bad = || super::Error::CheckMaxRange {
@@ -55,8 +57,9 @@ pub fn exponents(start: &Rational, end: &Rational, step: &Rational) -> Result<Ve
         return Err(bad());
     }
     let count = count.numer().to_i64().ok_or_else(bad)?;
+    // Rounded to nearest (rug's Rational::to_f64 truncates: 9/10 would print 0.8999999999999999).
     Ok((0..=count)
-        .map(|k| (start + Rational::from(step * k)).to_f64())
+        .map(|k| rug::Float::with_val(53, start + Rational::from(step * k)).to_f64())
         .collect())
 }
 

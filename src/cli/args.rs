@@ -455,7 +455,7 @@ pub enum Command {
         n: Option<ExponentOrRange>,
         /// Light angles in degrees, comma-separated, each in [0, 90); with --table, the number K
         /// of samples per row (uniform in cos α, at the texel centres (j + ½)/K).
-        #[arg(long, value_delimiter = ',', value_parser = angle, conflicts_with = "check_max")]
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = angle, conflicts_with = "check_max")]
         angles: Vec<f64>,
         /// Significant digits, correctly rounded (1..=60).
         #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u64).range(1..=60), conflicts_with = "check_max")]

@@ -272,7 +272,7 @@ pub fn run(command: Command) -> Result<u8> {
             let rows = rows?;
             if let Some(dir) = out {
                 let mut ns = albedo::CHART_EXPONENTS.to_vec();
-                let nf = n.value().to_f64();
+                let nf = rug::Float::with_val(53, n.value()).to_f64();
                 if !ns.contains(&nf) {
                     ns.push(nf);
                 }

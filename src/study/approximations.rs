@@ -16,7 +16,7 @@ use rug::float::Constant;
 use rug::{Float, Rational};
 use serde::Serialize;
 
-use super::Result;
+use super::{Error, Result};
 use crate::lobe::Lobe;
 use crate::lobe::float::factor_approx;
 
@@ -336,6 +336,22 @@ pub fn errors_at(lobe: Lobe, ns: &[crate::lobe::Exponent]) -> Result<Vec<ErrorAt
                 resolved: r.abs() >= EXACT_BELOW,
             });
         }
+    }
+    if out.is_empty() && !ns.is_empty() {
+        let starts: Vec<String> = for_lobe(lobe)
+            .iter()
+            .map(|a| format!("{} from n = {}", a.formula, a.from))
+            .collect();
+        let typed: Vec<String> = ns.iter().map(ToString::to_string).collect();
+        return Err(Error::NoApproximation {
+            lobe,
+            n: typed.join(", "),
+            why: if starts.is_empty() {
+                "the lobe has none".into()
+            } else {
+                format!("they apply {}", starts.join(", "))
+            },
+        });
     }
     Ok(out)
 }

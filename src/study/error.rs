@@ -11,6 +11,17 @@ pub enum Error {
         /// The study's method names, comma-separated.
         expected: String,
     },
+    /// Exponents where none of a lobe's approximations applies (bad input: the result would be
+    /// empty).
+    #[error("no approximation of {lobe} applies at n = {n}: {why}")]
+    NoApproximation {
+        /// The lobe.
+        lobe: crate::lobe::Lobe,
+        /// The exponents asked for, as typed.
+        n: String,
+        /// Where the approximations start.
+        why: String,
+    },
     /// A failure of the lobe layer.
     #[error(transparent)]
     Lobe(#[from] crate::lobe::Error),
@@ -24,7 +35,7 @@ impl Error {
     /// (exit 1).
     pub fn is_bad_input(&self) -> bool {
         match self {
-            Error::UnknownMethod { .. } => true,
+            Error::UnknownMethod { .. } | Error::NoApproximation { .. } => true,
             Error::Lobe(e) => e.is_bad_input(),
             Error::Numeric(e) => e.is_bad_input(),
         }
