@@ -741,3 +741,33 @@ fn negative_and_fractional_arguments_get_their_own_answers() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(stdout(&o).contains("0..=0.9 "), "{}", stdout(&o));
 }
+
+#[test]
+fn man_writes_every_page_the_pages_refer_to() {
+    let dir = std::env::temp_dir().join(format!("brdfnorm-man-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = brdfnorm(&["man", "--out", dir.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let pages: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(pages.len() >= 12, "{pages:?}");
+    for p in &pages {
+        let text = std::fs::read_to_string(dir.join(p)).unwrap();
+        assert!(text.contains(".TH "), "{p} is not a man page");
+        // Every brdfnorm-…(1) reference names a page that was written.
+        for (k, _) in text.match_indices("(1)") {
+            let head = &text[..k];
+            let start = head.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '-' || c == '\\'));
+            let name = head[start.map_or(0, |s| s + 1)..].replace("\\-", "-");
+            if name.starts_with("brdfnorm") {
+                assert!(
+                    pages.contains(&format!("{name}.1")),
+                    "{p} refers to {name}(1)"
+                );
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

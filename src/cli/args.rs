@@ -15,7 +15,8 @@ const LOBES: &str = "Lobes (F(n) = 1/E(n), the factor that makes the energy at L
   blinn-phong-brdf  cosⁿ(θ/2)·cos θ       F = (n+2)(n+4)/(8π(2^(−n/2)+n))
                     the lobe engines approximate with (n+8)/(8π)
   blinn-phong       cosⁿ(θ/2), no cos θ   F = (n+2)/(8π(1 − 2^(−(n+2)/2)))
-blinn-phong and blinn-phong-brdf differ by 11% at n = 32; see docs/math.md.";
+blinn-phong and blinn-phong-brdf differ by 11% at n = 32: `brdfnorm doc` writes the
+derivations and the mathematics as pages (`brdfnorm derive LOBE` prints one).";
 
 /// The `brdfnorm` command line.
 #[derive(Parser)]
@@ -527,7 +528,14 @@ pub enum Command {
         #[arg(value_enum)]
         shell: ShellArg,
     },
-    /// Print the man page (roff) to standard output.
-    #[command(after_help = "Examples:\n  brdfnorm man > brdfnorm.1 && man ./brdfnorm.1")]
-    Man,
+    /// Print the man page (roff) to standard output, or write a page per subcommand.
+    #[command(
+        after_help = "Examples:\n  brdfnorm man > brdfnorm.1 && man ./brdfnorm.1\n  brdfnorm man --out man/man1 && man -M man brdfnorm-check"
+    )]
+    Man {
+        /// Write DIR/brdfnorm.1 and DIR/brdfnorm-<command>.1 for every command (the pages the
+        /// main page refers to).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
 }

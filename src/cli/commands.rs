@@ -444,12 +444,48 @@ pub fn run(command: Command) -> Result<u8> {
             print_out(&String::from_utf8_lossy(&buf))?;
             Ok(0)
         }
-        Command::Man => {
-            let mut buf = Vec::new();
-            clap_mangen::Man::new(Cli::command())
-                .render(&mut buf)
-                .expect("writing into memory cannot fail");
-            print_out(&String::from_utf8_lossy(&buf))?;
+        Command::Man { out } => {
+            let roff = |cmd: clap::Command| {
+                let mut buf = Vec::new();
+                clap_mangen::Man::new(cmd)
+                    .render(&mut buf)
+                    .expect("writing into memory cannot fail");
+                buf
+            };
+            let Some(dir) = out else {
+                print_out(&String::from_utf8_lossy(&roff(Cli::command())))?;
+                return Ok(0);
+            };
+            // The page names the main page's SEE ALSO gives: brdfnorm-<command>(1).
+            // Built, so that the generated `help` command is among the subcommands too.
+            let mut main = Cli::command();
+            main.build();
+            let mut pages = vec![bundle::File {
+                name: "brdfnorm.1".into(),
+                bytes: roff(main.clone()),
+            }];
+            for sub in main.get_subcommands() {
+                let name = format!("brdfnorm-{}", sub.get_name());
+                // `help` lists the commands again as its own subcommands; its page says what it
+                // does and refers to the commands' pages, not to brdfnorm-help-<command>(1).
+                let cmd = if sub.get_name() == "help" {
+                    clap::Command::new(name.clone())
+                        .about(sub.get_about().cloned().unwrap_or_default())
+                        .arg(
+                            clap::Arg::new("command")
+                                .value_name("COMMAND")
+                                .num_args(0..)
+                                .help("The command whose help to print (see brdfnorm(1))"),
+                        )
+                } else {
+                    sub.clone().name(name.clone())
+                };
+                pages.push(bundle::File {
+                    name: format!("{name}.1"),
+                    bytes: roff(cmd),
+                });
+            }
+            bundle::write(&dir, &pages)?;
             Ok(0)
         }
     }
