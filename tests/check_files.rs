@@ -65,17 +65,17 @@ fn each_mistake_is_caught_at_its_line_with_a_witness() {
         (
             "mistake-sum-for-product.deriv",
             "17:5: error",
-            "at n = 0: the line before is π, this line is π·(4/3)",
+            "at n = 0: the line before is π, this line is 4π/3",
         ),
         (
             "mistake-dropped-sign.deriv",
             "9:5: error",
-            "at n = 0: the line before is π, this line is π·(−1)",
+            "at n = 0: the line before is π, this line is −π",
         ),
         (
             "mistake-wrong-antiderivative.deriv",
             "12:5: error",
-            "at n = 0: the line before is π, this line is π·(1/2)",
+            "at n = 0: the line before is π, this line is π/2",
         ),
     ];
     for (file, at, witness) in cases {

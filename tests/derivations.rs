@@ -219,7 +219,7 @@ fn a_dropped_minus_in_dt_is_rejected_at_the_substitution() {
         ]);
     });
     assert_eq!(d.steps[k - 1].rule, Rule::Substitution);
-    assert_rejected_at(&d, k, "0", "π", "π·(−1)");
+    assert_rejected_at(&d, k, "0", "π", "−π");
 }
 
 #[test]
@@ -230,7 +230,7 @@ fn bounds_not_swapped_are_rejected_at_the_substitution() {
             t_int(bp_t_integrand(), Bound::Zero, Bound::One),
         ]);
     });
-    assert_rejected_at(&d, k, "0", "π", "π·(−1)");
+    assert_rejected_at(&d, k, "0", "π", "−π");
 }
 
 #[test]
@@ -264,7 +264,7 @@ fn a_wrong_antiderivative_2_over_n_plus_2_is_rejected_at_integration_by_parts() 
         ]);
     });
     assert_eq!(d.steps[k - 1].rule, Rule::IntegrationByParts);
-    assert_rejected_at(&d, k, "0", "π", "π·(1/2)");
+    assert_rejected_at(&d, k, "0", "π", "π/2");
 }
 
 #[test]
@@ -303,7 +303,7 @@ fn a_sum_for_the_product_is_rejected_at_the_common_denominator() {
             ]);
         }
     });
-    assert_rejected_at(&d, k, "0", "π", "π·(4/3)");
+    assert_rejected_at(&d, k, "0", "π", "4π/3");
 }
 
 #[test]

@@ -22,9 +22,9 @@ fn exact_table() {
     use Lobe::*;
     let table: &[(Lobe, i64, &str, &str)] = &[
         (Phong, 0, "2π", "1/(2π)"),
-        (Phong, 37, "π·(1/19)", "19/π"),
+        (Phong, 37, "π/19", "19/π"),
         (PhongBrdf, 0, "π", "1/π"),
-        (PhongBrdf, 37, "π·(2/39)", "39/(2π)"),
+        (PhongBrdf, 37, "2π/39", "39/(2π)"),
         (BlinnPhongBrdf, 0, "π", "1/π"),
         (
             BlinnPhongBrdf,
@@ -32,7 +32,7 @@ fn exact_table() {
             "π·(8/15 + 4/15·√2)",
             "(15/4 − 15/8·√2)/π",
         ),
-        (BlinnPhongBrdf, 2, "π·(5/6)", "6/(5π)"),
+        (BlinnPhongBrdf, 2, "5π/6", "6/(5π)"),
         (BlinnPhongBrdf, -1, "π·(−8/3 + 8/3·√2)", "(3/8 + 3/8·√2)/π"),
         (BlinnPhongBrdf, -2, "π·(4 − 4·ln 2)", "1/(π·(4 − 4·ln 2))"),
         (BlinnPhongBrdf, -4, "π·(−4 + 8·ln 2)", "1/(π·(−4 + 8·ln 2))"),
@@ -43,7 +43,7 @@ fn exact_table() {
             "2409476653056/(274877906945π)",
         ),
         (BlinnPhong, 0, "2π", "1/(2π)"),
-        (BlinnPhong, 2, "π·(3/2)", "2/(3π)"),
+        (BlinnPhong, 2, "3π/2", "2/(3π)"),
         (BlinnPhong, -2, "π·(4·ln 2)", "1/(π·(4·ln 2))"),
     ];
     for &(lobe, n, e, f) in table {

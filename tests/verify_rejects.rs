@@ -91,7 +91,7 @@ fn n_plus_8_over_8pi_is_rejected_at_n_1() {
     assert!(!r.passed());
     let f = &r.lobes[0].failures[0];
     assert_eq!((f.n, f.check), (1, Check::Routes));
-    assert_eq!(f.expected, "π·(8/9)");
+    assert_eq!(f.expected, "8π/9");
     assert_eq!(f.got, "π·(8/15 + 4/15·√2)");
     // n = 0 is the one exponent where (n+8)/(8π) is right: no failure is reported there.
     assert!(r.lobes[0].failures.iter().all(|f| f.n != 0));
@@ -117,7 +117,7 @@ fn a_sum_for_the_product_is_rejected_at_n_0() {
     let r = run(&[Lobe::BlinnPhongBrdf], 0, 5, sum_for_product);
     let f = &r.lobes[0].failures[0];
     assert_eq!((f.n, f.check), (0, Check::Routes));
-    assert_eq!(f.expected, "π·(4/3)");
+    assert_eq!(f.expected, "4π/3");
     assert_eq!(f.got, "π");
 }
 
@@ -134,10 +134,7 @@ fn an_off_by_one_exponent_is_rejected_at_the_first_n() {
     let r = run(&[Lobe::Phong], 3, 6, off_by_one);
     let f = &r.lobes[0].failures[0];
     assert_eq!((f.n, f.check), (3, Check::Routes));
-    assert_eq!(
-        (f.expected.as_str(), f.got.as_str()),
-        ("π·(2/5)", "π·(1/2)")
-    );
+    assert_eq!((f.expected.as_str(), f.got.as_str()), ("2π/5", "π/2"));
     // The digit check fails too: F digits from the wrong exact value ≠ route (b)'s digits.
     let fd = r.lobes[0]
         .failures

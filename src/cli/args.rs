@@ -401,9 +401,10 @@ pub enum Command {
         /// The exponent: an integer, a decimal (-1.5, 2e-12) or a fraction (3/2).
         #[arg(long, allow_hyphen_values = true, required_unless_present = "table", value_parser = exponent)]
         n: Option<Exponent>,
-        /// Significant digits, correctly rounded.
-        #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u64).range(1..=MAX_DIGITS), conflicts_with_all = ["exact", "format", "table"])]
-        digits: u64,
+        /// Significant digits, correctly rounded (default 50); with --exact, printed after the
+        /// exact value.
+        #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_DIGITS), conflicts_with_all = ["format", "table"])]
+        digits: Option<u64>,
         /// Print the exact value (integer n only) instead of digits.
         #[arg(long, conflicts_with_all = ["format", "table"])]
         exact: bool,
@@ -423,6 +424,10 @@ pub enum Command {
         /// exponent, e.g. BLINN_PHONG_BRDF_NORM_1_OVER_3 for n = 1/3).
         #[arg(long, requires = "format", value_parser = shader_name)]
         name: Option<String>,
+        /// One JSON document: lobe, n (exact and as a number), quantity, digits, value, and the
+        /// exact form with --exact (see docs/json.md). Combines with --exact, --energy, --digits.
+        #[arg(long, conflicts_with_all = ["format", "table"])]
+        json: bool,
     },
     /// The error of common approximations of F(n) (e.g. (n+8)/(8π)) against the exact factor:
     /// the largest over- and underestimate with the exponent where each occurs and a table, or

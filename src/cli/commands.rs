@@ -384,6 +384,7 @@ pub fn run(command: Command) -> Result<u8> {
             ty,
             table,
             name,
+            json,
         } => {
             let lobe = Lobe::from(lobe);
             let ty = ty.into();
@@ -416,25 +417,48 @@ pub fn run(command: Command) -> Result<u8> {
                 print_out(&shader::constant_named(target, &c, name.as_deref()))?;
                 return Ok(0);
             }
-            let line = if exact {
+            let exact_form = if exact {
                 let e = closed::energy::<rug::Rational>(lobe, n.exact_integer()?)?;
-                if energy {
+                Some(if energy {
                     e.to_string()
                 } else {
                     e.factor().to_string()
-                }
+                })
             } else {
+                None
+            };
+            // Digits unless only the exact form was asked for.
+            let value = if exact_form.is_none() || digits.is_some() || json {
+                let d = digits.unwrap_or(50);
                 let quantity = if energy {
                     Quantity::Energy
                 } else {
                     Quantity::Factor
                 };
-                let progress = spinner(format!("computing {digits} digits"), digits < 100_000);
-                let d = brdfnorm::lobe::digits(lobe, quantity, &n, digits);
+                let progress = spinner(format!("computing {d} digits"), d < 100_000 && !json);
+                let v = brdfnorm::lobe::digits(lobe, quantity, &n, d);
                 progress.finish_and_clear();
-                d?.to_string()
+                Some((d, v?.to_string()))
+            } else {
+                None
             };
-            print_out(&(line + "\n"))?;
+            if json {
+                let (d, v) = value.expect("computed for --json");
+                print_out(&report::json_pretty(&report::FactorValue {
+                    lobe,
+                    n: report::JsonExponent::new(&n.to_string(), n.value()),
+                    quantity: if energy { "energy" } else { "factor" },
+                    digits: d,
+                    value: v,
+                    exact: exact_form,
+                }))?;
+                return Ok(0);
+            }
+            let lines: Vec<String> = exact_form
+                .into_iter()
+                .chain(value.map(|(_, v)| v))
+                .collect();
+            print_out(&(lines.join("\n") + "\n"))?;
             Ok(0)
         }
         Command::Completions { shell } => {

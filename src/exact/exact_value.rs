@@ -22,9 +22,9 @@ use super::{QSqrt2, WithLn2};
 /// assert_eq!(e.to_string(), "π·(4 − 4·ln 2)");
 /// // Powers of π beyond the first, and below −1.
 /// let q = ExactVal::pi_power(2, QSqrt2::from_i64(1)).add(&ExactVal::pi_power(-2, QSqrt2::from_i64(3)));
-/// assert_eq!(q.to_string(), "π^2 + (3)/π^2");
+/// assert_eq!(q.to_string(), "π^2 + 3/π^2");
 /// let half = ExactVal::pi_power(2, QSqrt2::<Rational>::new(Rational::from((1, 4)), Rational::from(0)));
-/// assert_eq!(half.to_string(), "π^2·(1/4)");
+/// assert_eq!(half.to_string(), "π^2/4");
 /// ```
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct ExactVal {
@@ -67,7 +67,7 @@ impl ExactVal {
     /// use brdfnorm::exact::{ExactVal, QSqrt2};
     /// use rug::Rational;
     /// // 2π: the azimuth integral.
-    /// assert_eq!(ExactVal::pi_power(1, QSqrt2::<Rational>::from_i64(2)).to_string(), "π·(2)");
+    /// assert_eq!(ExactVal::pi_power(1, QSqrt2::<Rational>::from_i64(2)).to_string(), "2π");
     /// ```
     pub fn pi_power(pi: i32, c: QSqrt2<Rational>) -> Self {
         let mut e = ExactVal::default();
@@ -211,15 +211,37 @@ impl fmt::Display for ExactVal {
                     0 => inner,
                     -1 if !inner.contains([' ', '/']) => format!("{inner}/π"),
                     -1 => format!("({inner})/π"),
+                    k if k < 0 && !inner.contains([' ', '/']) => format!("{inner}/π^{}", -k),
                     k if k < 0 => format!("({inner})/π^{}", -k),
                     _ if inner == "1" => pi_text(*p, ""),
-                    _ => format!("{}·({inner})", pi_text(*p, "")),
+                    _ => rational_multiple(&pi_text(*p, ""), &inner)
+                        .unwrap_or_else(|| format!("{}·({inner})", pi_text(*p, ""))),
                 }
             })
             .chain(other)
             .collect();
         f.write_str(&parts.join(" + "))
     }
+}
+
+/// The symbol `c` (π, π^2) times the plain rational `s` as printed (`2`, `4/3`, `−1/2`),
+/// written as one term: `2π`, `4π/3`, `−π/2` — or `None` when `s` is not a plain rational.
+pub(crate) fn rational_multiple(c: &str, s: &str) -> Option<String> {
+    let (sign, rest) = match s.strip_prefix('−').or_else(|| s.strip_prefix('-')) {
+        Some(r) => ("−", r),
+        None => ("", s),
+    };
+    let (num, den) = match rest.split_once('/') {
+        Some((a, b)) => (a, Some(b)),
+        None => (rest, None),
+    };
+    let digits = |t: &str| !t.is_empty() && t.chars().all(|c| c.is_ascii_digit());
+    if !digits(num) || !den.is_none_or(digits) {
+        return None;
+    }
+    let num = if num == "1" { "" } else { num };
+    let den = den.map_or(String::new(), |d| format!("/{d}"));
+    Some(format!("{sign}{num}{c}{den}"))
 }
 
 /// π^p for p ≥ 1 as `π`, `π^2`, …, followed by `sep`; nothing for p = 0; `π^-k` for p < 0.

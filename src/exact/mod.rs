@@ -17,6 +17,7 @@ mod ln2;
 mod qsqrt2;
 mod rational;
 
+pub(crate) use exact_value::rational_multiple;
 pub use exact_value::{ExactDivError, ExactVal};
 pub use laurent::{Divergent, HalfPoly, Point};
 pub use ln2::WithLn2;

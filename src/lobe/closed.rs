@@ -39,7 +39,7 @@ pub type ClosedForm<R> = fn(Lobe, i64) -> Result<Energy<R>>;
 /// assert_eq!(e.factor().to_string(), "(15/4 − 15/8·√2)/π");
 /// let e = closed::energy::<rug::Rational>(Lobe::BlinnPhongBrdf, -2).unwrap();
 /// assert_eq!(e.to_string(), "π·(4 − 4·ln 2)");
-/// assert_eq!(closed::energy::<rug::Rational>(Lobe::Phong, 3).unwrap().to_string(), "π·(1/2)");
+/// assert_eq!(closed::energy::<rug::Rational>(Lobe::Phong, 3).unwrap().to_string(), "π/2");
 /// assert!(closed::energy::<rug::Rational>(Lobe::PhongBrdf, -2).is_err());
 /// assert!(closed::energy::<rug::Rational>(Lobe::Phong, i64::MAX).is_err(), "no i64 overflow");
 /// ```

@@ -45,7 +45,7 @@ fn from_integral<R: Rat>(lobe: Lobe, n: i64, poly: &HalfPoly<R>, lo: Point) -> R
 /// assert_eq!(e.to_string(), "π·(4·ln 2)");
 /// // phong-brdf: 2π/(n+2) = 2π/7 at n = 5.
 /// let e = direct::energy::<rug::Rational>(Lobe::PhongBrdf, 5).unwrap();
-/// assert_eq!(e.to_string(), "π·(2/7)");
+/// assert_eq!(e.to_string(), "2π/7");
 /// ```
 pub fn energy<R: Rat>(lobe: Lobe, n: i64) -> Result<Energy<R>> {
     lobe.check_exact(n)?;
@@ -76,7 +76,7 @@ pub fn energy<R: Rat>(lobe: Lobe, n: i64) -> Result<Energy<R>> {
 /// use brdfnorm::lobe::{Lobe, direct};
 /// // n = 2: E/π = (1/2 + 1/3) = 5/6, the closed form 8(2 + 1/2)/(4·6).
 /// let e = direct::energy_binomial::<rug::Rational>(Lobe::BlinnPhongBrdf, 2).unwrap();
-/// assert_eq!(e.to_string(), "π·(5/6)");
+/// assert_eq!(e.to_string(), "5π/6");
 /// assert!(direct::energy_binomial::<rug::Rational>(Lobe::BlinnPhong, 3).is_none());
 /// ```
 pub fn energy_binomial<R: Rat>(lobe: Lobe, n: i64) -> Option<Energy<R>> {

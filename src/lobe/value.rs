@@ -102,11 +102,9 @@ impl<R: Rat> fmt::Display for Factor<R> {
 }
 
 fn write_times(f: &mut fmt::Formatter<'_>, c: &str, s: &str) -> fmt::Result {
-    if s == "1" {
-        f.write_str(c)
-    } else if !s.contains(' ') && !s.contains('/') {
-        write!(f, "{s}{c}")
-    } else {
-        write!(f, "{c}·({s})")
+    match crate::exact::rational_multiple(c, s) {
+        Some(t) => f.write_str(&t),
+        None if !s.contains(' ') && !s.contains('/') => write!(f, "{s}{c}"),
+        None => write!(f, "{c}·({s})"),
     }
 }

@@ -29,6 +29,46 @@ pub fn json_pretty<T: serde::Serialize + ?Sized>(v: &T) -> String {
     serde_json::to_string_pretty(v).expect("reports are plain data and serialize") + "\n"
 }
 
+/// An exponent in JSON: as typed (the exact value) and as the nearest double, so that a reader
+/// can take either (see docs/json.md).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct JsonExponent {
+    /// The exponent as typed: exact (`"1/3"`, `"2.5e-3"`).
+    pub n: String,
+    /// The nearest double.
+    pub n_value: f64,
+}
+
+impl JsonExponent {
+    /// The exponent `typed`, whose exact value is `value`.
+    pub fn new(typed: &str, value: &rug::Rational) -> Self {
+        JsonExponent {
+            n: typed.trim().to_string(),
+            n_value: rug::Float::with_val(53, value).to_f64(),
+        }
+    }
+}
+
+/// `factor --json`: one value of F(n) or E(n), to `digits` significant digits (correctly
+/// rounded), with the exact form when it was asked for.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct FactorValue {
+    /// The lobe.
+    pub lobe: crate::lobe::Lobe,
+    /// The exponent.
+    #[serde(flatten)]
+    pub n: JsonExponent,
+    /// `"factor"` (F(n)) or `"energy"` (E(n)).
+    pub quantity: &'static str,
+    /// Significant digits of `value`.
+    pub digits: u64,
+    /// The value, correctly rounded.
+    pub value: String,
+    /// The exact value (integer n): `a + b√2` times π or 1/π, or with ln 2.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exact: Option<String>,
+}
+
 /// How many failures per lobe the text table lists.
 pub const MAX_LISTED_FAILURES: usize = 5;
 
