@@ -771,3 +771,37 @@ fn man_writes_every_page_the_pages_refer_to() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn json_documents_name_the_lobe_and_the_exponent_both_ways() {
+    // albedo: at α = 0 the normalized lobe's albedo is 1 by definition (F = 1/E(0)).
+    let o = brdfnorm(&[
+        "albedo", "phong", "--n", "1/2", "--angles", "0,45", "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["lobe"], "phong");
+    assert_eq!(v["n"], "1/2");
+    assert_eq!(v["n_value"], 0.5);
+    assert_eq!(v["digits"], 20);
+    assert_eq!(v["rows"].as_array().unwrap().len(), 2);
+    assert!(
+        v["rows"][0]["albedo"]
+            .as_str()
+            .unwrap()
+            .starts_with("1.0000000000"),
+        "{v}"
+    );
+    // factor: F(3) of phong is (3+1)/(2π) = 2/π = 0.63661977236758134308…
+    let o = brdfnorm(&[
+        "factor", "phong", "--n", "3", "--exact", "--digits", "12", "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["lobe"], "phong");
+    assert_eq!(v["n"], "3");
+    assert_eq!(v["n_value"], 3.0);
+    assert_eq!(v["quantity"], "factor");
+    assert_eq!(v["exact"], "2/π");
+    assert_eq!(v["value"], "0.636619772368");
+}

@@ -425,7 +425,7 @@ pub enum Command {
         #[arg(long, requires = "format", value_parser = shader_name)]
         name: Option<String>,
         /// One JSON document: lobe, n (exact and as a number), quantity, digits, value, and the
-        /// exact form with --exact (see docs/json.md). Combines with --exact, --energy, --digits.
+        /// exact form with --exact. Combines with --exact, --energy, --digits.
         #[arg(long, conflicts_with_all = ["format", "table"])]
         json: bool,
     },

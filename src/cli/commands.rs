@@ -282,7 +282,12 @@ pub fn run(command: Command) -> Result<u8> {
                 )?;
             }
             print_out(&if json.json {
-                report::json_pretty(&rows)
+                report::json_pretty(&report::AlbedoDocument {
+                    lobe,
+                    n: report::JsonExponent::new(&n.to_string(), n.value()),
+                    digits,
+                    rows: &rows,
+                })
             } else {
                 studies::albedo_text(lobe, &n.to_string(), digits, &rows)
             })?;

@@ -69,6 +69,21 @@ pub struct FactorValue {
     pub exact: Option<String>,
 }
 
+/// `albedo LOBE --n N --json`: the directional energy at each light angle, with the lobe, the
+/// exponent and the digit count it was computed to.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct AlbedoDocument<'a> {
+    /// The lobe.
+    pub lobe: crate::lobe::Lobe,
+    /// The exponent.
+    #[serde(flatten)]
+    pub n: JsonExponent,
+    /// Significant digits of each value, correctly rounded.
+    pub digits: u64,
+    /// One row per light angle.
+    pub rows: &'a [crate::albedo::Row],
+}
+
 /// How many failures per lobe the text table lists.
 pub const MAX_LISTED_FAILURES: usize = 5;
 
