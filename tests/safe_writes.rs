@@ -44,6 +44,10 @@ fn table_to(out: &Path) -> Output {
     ])
 }
 
+fn is_link(p: &Path) -> bool {
+    fs::symlink_metadata(p).unwrap().file_type().is_symlink()
+}
+
 fn one_error_line(o: &Output) -> String {
     let err = String::from_utf8_lossy(&o.stderr).into_owned();
     assert_eq!(err.lines().count(), 1, "one line on stderr: {err:?}");
@@ -60,12 +64,7 @@ fn a_symlink_stays_a_link_and_its_target_is_replaced() {
     std::os::unix::fs::symlink("real.json", &link).unwrap();
     let o = table_to(&link);
     assert_eq!(o.status.code(), Some(0), "{o:?}");
-    assert!(
-        fs::symlink_metadata(&link)
-            .unwrap()
-            .file_type()
-            .is_symlink()
-    );
+    assert!(is_link(&link));
     let written = fs::read_to_string(&real).unwrap();
     let v: serde_json::Value = serde_json::from_str(&written).unwrap();
     assert!(v.is_object() || v.is_array(), "{written}");
@@ -80,12 +79,7 @@ fn a_dangling_symlink_creates_its_target() {
     std::os::unix::fs::symlink("made.json", &link).unwrap();
     let o = table_to(&link);
     assert_eq!(o.status.code(), Some(0), "{o:?}");
-    assert!(
-        fs::symlink_metadata(&link)
-            .unwrap()
-            .file_type()
-            .is_symlink()
-    );
+    assert!(is_link(&link));
     assert!(fs::metadata(d.join("made.json")).unwrap().is_file());
 }
 
