@@ -58,7 +58,7 @@ fn name(t: &Table) -> String {
 /// The table in a format; EXR is binary, everything else UTF-8 text.
 ///
 /// # Errors
-/// [`Error::Image`] if the EXR encoder fails.
+/// [`Error::Image`](super::Error::Image) if the EXR encoder fails.
 pub fn render(t: &Table, format: Format) -> Result<Vec<u8>> {
     let rows = t.values.len();
     let k = t.mu.len();

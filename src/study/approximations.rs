@@ -292,6 +292,8 @@ pub struct ErrorAt {
     pub formula: &'static str,
     /// The exponent, as typed.
     pub n: String,
+    /// The exponent, the nearest double.
+    pub n_value: f64,
     /// F(n), 10 correctly rounded significant digits.
     pub exact: String,
     /// A(n), 10 significant digits.
@@ -330,6 +332,7 @@ pub fn errors_at(lobe: Lobe, ns: &[crate::lobe::Exponent]) -> Result<Vec<ErrorAt
             out.push(ErrorAt {
                 formula: a.formula,
                 n: n.to_string(),
+                n_value: Float::with_val(53, n.value()).to_f64(),
                 exact: exact.clone(),
                 approx: ten_digits(&(a.eval)(&x)),
                 rel: r,
