@@ -92,13 +92,11 @@ fn range(s: &str) -> Result<Range, brdfnorm::lobe::Error> {
 }
 
 /// A name every shader language and Rust accept for a constant.
-fn shader_name(s: &str) -> Result<String, String> {
+fn shader_name(s: &str) -> Result<String, brdfnorm::report::Error> {
     if brdfnorm::report::shader::valid_identifier(s) {
         Ok(s.to_string())
     } else {
-        Err(format!(
-            "'{s}' is not a name a shader accepts: letters, digits and _, not starting with a digit"
-        ))
+        Err(brdfnorm::report::Error::NotAName(s.to_string()))
     }
 }
 

@@ -40,6 +40,11 @@ pub enum Error {
     /// An image could not be encoded (an internal failure).
     #[error("encoding an image failed: {0}")]
     Image(String),
+    /// A `--name` no shader language accepts (bad input).
+    #[error(
+        "'{0}' is not a name a shader accepts: letters, digits and _, not starting with a digit"
+    )]
+    NotAName(String),
     /// WGSL has no 64-bit float (bad input).
     #[error("WGSL has no f64 type; its constants are f32")]
     WgslHasNoF64,
@@ -78,6 +83,7 @@ impl Error {
             Error::NotADirectory(_)
             | Error::MissingDirectory(_)
             | Error::NotAFile(_)
+            | Error::NotAName(_)
             | Error::WgslHasNoF64 => true,
             Error::BenchData(_) => true,
             #[cfg(feature = "charts")]
