@@ -396,14 +396,9 @@ pub fn run(command: Command) -> Result<u8> {
             if let Some(Range(a, b)) = table {
                 let format = format.unwrap_or(shader::Format::F32);
                 let target = shader::Target::new(format, ty)?;
-                let (a, b) = checked_range(
-                    a,
-                    b,
-                    brdfnorm::lobe::MAX_EXACT_N,
-                    constants::MAX_TABLE as u64,
-                    "a table",
-                )?;
-                let progress = spinner(format!("rounding {} constants", b - a + 1), false);
+                // constants::table validates the range (the one place it is checked).
+                let count = b.saturating_sub(a).saturating_add(1);
+                let progress = spinner(format!("rounding {count} constants"), false);
                 let rows = constants::table(lobe, a, b);
                 progress.finish_and_clear();
                 print_out(&shader::table_named(
@@ -542,7 +537,7 @@ fn compensation_table(
             let (a, b) = checked_range(
                 r.0,
                 r.1,
-                1_000_000,
+                brdfnorm::lobe::MAX_EXACT_N,
                 MAX_SAMPLES as u64,
                 "albedo --table --n",
             )?;
