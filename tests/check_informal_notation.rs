@@ -8,20 +8,14 @@
 //! changed is rejected at that line, with a witness. The values were checked by hand and against
 //! mpmath (`mp.quad`) at n = 0, 1, 7/2.
 
+mod common;
+
 use brdfnorm::derivation::document::Kind;
 use brdfnorm::derivation::file::parse_document;
-use brdfnorm::derivation::user::{Options, Verdict, check_file_with};
+use brdfnorm::derivation::user::Verdict;
 
 fn check(src: &str, kind: Kind) -> Vec<(usize, Verdict)> {
-    let f = parse_document(src.as_bytes(), kind, None)
-        .unwrap_or_else(|e| panic!("does not parse: {e}\n{src}"));
-    let mut opt = Options::new((-8, 64), 30);
-    opt.seed = 42;
-    check_file_with("t", &f, &opt)
-        .lines
-        .into_iter()
-        .map(|l| (l.line, l.verdict))
-        .collect()
+    common::check_kind(src, kind)
 }
 
 /// At least `steps` steps hold and every line is a definition, an equation solved later, or a
@@ -44,25 +38,7 @@ fn all_hold(src: &str, kind: Kind, steps: usize) {
     );
 }
 
-/// The first line whose verdict is not a pass is `line`, and it is false with a witness.
-fn first_false_at(src: &str, kind: Kind, line: usize) {
-    let r = check(src, kind);
-    let (at, v) = r
-        .iter()
-        .find(|(_, v)| !v.holds() && !matches!(v, Verdict::Equation { .. }))
-        .unwrap_or_else(|| panic!("nothing rejected\n{src}"));
-    assert_eq!(*at, line, "{r:?}\n{src}");
-    assert!(
-        matches!(
-            v,
-            Verdict::False {
-                witness: Some(_),
-                ..
-            }
-        ),
-        "line {line}: {v:?}\n{src}"
-    );
-}
+use common::first_false_at;
 
 /// The true text passes with at least `steps` steps, and with `from` replaced by `to` it is
 /// rejected first at `line`.

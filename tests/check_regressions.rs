@@ -2,23 +2,15 @@
 //! forms that were refused now read and check, and the false steps that were accepted, or the
 //! true ones that were refuted, get the right verdict.
 
+mod common;
+
 use brdfnorm::derivation::check::Strength;
 use brdfnorm::derivation::document::Kind;
 use brdfnorm::derivation::file::{parse_document, parse_file};
-use brdfnorm::derivation::user::{Options, Verdict, check_file_with};
+use brdfnorm::derivation::user::Verdict;
 use std::process::Command;
 
-fn check_kind(src: &str, kind: Kind) -> Vec<(usize, Verdict)> {
-    let f = parse_document(src.as_bytes(), kind, None)
-        .unwrap_or_else(|e| panic!("does not parse: {e}\n{src}"));
-    let mut opt = Options::new((-8, 64), 30);
-    opt.seed = 42;
-    check_file_with("t", &f, &opt)
-        .lines
-        .into_iter()
-        .map(|l| (l.line, l.verdict))
-        .collect()
-}
+use common::check_kind;
 
 fn check(src: &str) -> Vec<(usize, Verdict)> {
     check_kind(src, Kind::Deriv)

@@ -7,20 +7,14 @@
 //! Each reading is tested both ways: the true text passes, and the same text with one value
 //! changed is rejected at that line, with a witness.
 
+mod common;
+
 use brdfnorm::derivation::document::Kind;
 use brdfnorm::derivation::file::parse_document;
-use brdfnorm::derivation::user::{Options, Verdict, check_file_with};
+use brdfnorm::derivation::user::Verdict;
 
 fn check_md(src: &str) -> Vec<(usize, Verdict)> {
-    let f = parse_document(src.as_bytes(), Kind::Markdown, None)
-        .unwrap_or_else(|e| panic!("does not parse: {e}\n{src}"));
-    let mut opt = Options::new((-8, 64), 30);
-    opt.seed = 42;
-    check_file_with("t.md", &f, &opt)
-        .lines
-        .into_iter()
-        .map(|l| (l.line, l.verdict))
-        .collect()
+    common::check_kind(src, Kind::Markdown)
 }
 
 /// Every line is a definition, an equation solved later, or a step that holds.
@@ -35,22 +29,7 @@ fn all_hold(src: &str) {
 
 /// The first line whose verdict is not a pass is `line`, and it is false with a witness.
 fn first_false_at(src: &str, line: usize) {
-    let r = check_md(src);
-    let (at, v) = r
-        .iter()
-        .find(|(_, v)| !v.holds() && !matches!(v, Verdict::Equation { .. }))
-        .unwrap_or_else(|| panic!("nothing rejected\n{src}"));
-    assert_eq!(*at, line, "{r:?}\n{src}");
-    assert!(
-        matches!(
-            v,
-            Verdict::False {
-                witness: Some(_),
-                ..
-            }
-        ),
-        "line {line}: {v:?}\n{src}"
-    );
+    common::first_false_at(src, Kind::Markdown, line)
 }
 
 /// The true text passes, and with `from` replaced by `to` it is rejected first at `line`.
