@@ -34,6 +34,35 @@ pub fn prepare_dir(dir: &Path) -> Result<()> {
     })
 }
 
+/// Checks, before any work and without creating anything, that `dir` can hold a multi-file
+/// output: it is a directory, or it is missing and its nearest existing ancestor is one (the
+/// writer creates it then, after the work).
+///
+/// ```
+/// use brdfnorm::report::files::check_output_dir;
+/// use std::path::Path;
+/// assert!(check_output_dir(Path::new("not-yet/made")).is_ok());
+/// assert!(check_output_dir(Path::new("Cargo.toml")).is_err());
+/// assert!(check_output_dir(Path::new("Cargo.toml/sub")).is_err());
+/// ```
+///
+/// # Errors
+/// [`Error::NotADirectory`] naming the path or the ancestor that is not a directory.
+pub fn check_output_dir(dir: &Path) -> Result<()> {
+    let mut at = Some(dir);
+    while let Some(p) = at {
+        if p.as_os_str().is_empty() {
+            return Ok(());
+        }
+        match std::fs::metadata(p) {
+            Ok(m) if m.is_dir() => return Ok(()),
+            Ok(_) => return Err(Error::NotADirectory(p.to_path_buf())),
+            Err(_) => at = p.parent(),
+        }
+    }
+    Ok(())
+}
+
 /// Checks, before any work, that `path` can name an output file: its directory exists and is a
 /// directory, and the path itself is not a directory.
 ///
