@@ -44,36 +44,6 @@ pub enum Error {
         #[source]
         source: crate::derivation::document::FileError,
     },
-    /// A range with real ends where the command steps through integers.
-    #[error("{what} takes an integer range A..=B (or one exponent), not {range}")]
-    RealRangeNotAllowed {
-        /// The command and flag.
-        what: &'static str,
-        /// The range as given.
-        range: String,
-    },
-    /// `albedo --table --angles` that is not one sample count (bad input).
-    #[error("albedo --table --angles takes one sample count K from 1 to {max}, not {given}")]
-    TableSamples {
-        /// What was given.
-        given: String,
-        /// The limit.
-        max: usize,
-    },
-    /// A binary format with no file to write it to (bad input).
-    #[error("{format} is binary: give --out FILE")]
-    BinaryToTerminal {
-        /// The format.
-        format: &'static str,
-    },
-    /// A range where the command takes one exponent.
-    #[error("{what} takes one exponent, not the range {range}")]
-    RangeNotAllowed {
-        /// The command and flag.
-        what: &'static str,
-        /// The range as given.
-        range: String,
-    },
     /// A built-in derivation left the kernel's class (an internal failure).
     #[error("{err}: {reason}", err = .0, reason = .0.source)]
     BuiltinDerivation(#[from] crate::derivation::builtin::BuiltinError),
@@ -90,13 +60,7 @@ impl Error {
             Error::Study(e) => e.is_bad_input(),
             Error::Report(e) => e.is_bad_input(),
             Error::BuiltinDerivation(_) => false,
-            Error::Domain(_)
-            | Error::Read { .. }
-            | Error::Document { .. }
-            | Error::RangeNotAllowed { .. }
-            | Error::RealRangeNotAllowed { .. }
-            | Error::TableSamples { .. }
-            | Error::BinaryToTerminal { .. } => true,
+            Error::Domain(_) | Error::Read { .. } | Error::Document { .. } => true,
         }
     }
 

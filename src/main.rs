@@ -21,7 +21,14 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    match cli::commands::run(cli.command) {
+    let request = match cli::request::Request::from_command(cli.command) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("brdfnorm: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    match cli::commands::run(request) {
         Ok(code) => ExitCode::from(code),
         Err(e) => {
             let text = match &e {

@@ -36,14 +36,16 @@ pub const MAX_POINTS: usize = 100_000;
 /// use rug::Rational;
 /// let r = |a: i64, b: i64| Rational::from((a, b));
 /// assert_eq!(exponents(&r(0, 1), &r(256, 1), &r(1, 1)).unwrap().len(), 257);
-/// assert_eq!(exponents(&r(1, 2), &r(2, 1), &r(1, 4)).unwrap(), [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]);
+/// let quarters: Vec<Rational> = (2..=8).map(|k| r(k, 4)).collect();
+/// assert_eq!(exponents(&r(1, 2), &r(2, 1), &r(1, 4)).unwrap(), quarters);
 /// assert!(exponents(&r(-1, 1), &r(3, 1), &r(1, 1)).is_err());
 /// assert!(exponents(&r(0, 1), &r(5000, 1), &r(1, 1)).is_err());
 /// assert!(exponents(&r(0, 1), &r(1, 1), &r(0, 1)).is_err());
-/// // A decimal step is exact, and each exponent the nearest double: 0.3 · 3 is 0.9.
-/// assert_eq!(exponents(&r(0, 1), &r(1, 1), &r(3, 10)).unwrap(), [0.0, 0.3, 0.6, 0.9]);
+/// // A decimal step is exact: 0.3 · 3 is 9/10, not 0.8999999999999999.
+/// let tenths: Vec<Rational> = [0, 3, 6, 9].map(|k| r(k, 10)).to_vec();
+/// assert_eq!(exponents(&r(0, 1), &r(1, 1), &r(3, 10)).unwrap(), tenths);
 /// ```
-pub fn exponents(start: &Rational, end: &Rational, step: &Rational) -> Result<Vec<f64>> {
+pub fn exponents(start: &Rational, end: &Rational, step: &Rational) -> Result<Vec<Rational>> {
     let bad = || super::Error::CheckMaxRange {
         start: start.to_string(),
         end: end.to_string(),
@@ -57,9 +59,8 @@ pub fn exponents(start: &Rational, end: &Rational, step: &Rational) -> Result<Ve
         return Err(bad());
     }
     let count = count.numer().to_i64().ok_or_else(bad)?;
-    // Rounded to nearest (rug's Rational::to_f64 truncates: 9/10 would print 0.8999999999999999).
     Ok((0..=count)
-        .map(|k| rug::Float::with_val(53, start + Rational::from(step * k)).to_f64())
+        .map(|k| start + Rational::from(step * k))
         .collect())
 }
 
@@ -71,7 +72,11 @@ pub const STEP_DEG: f64 = 0.5;
 pub struct Verdict {
     /// The lobe.
     pub lobe: Lobe,
-    /// The exponent.
+    /// The exponent, exact (`9/10`).
+    #[serde(rename = "n")]
+    pub n_exact: String,
+    /// The exponent, the nearest double (the scan's exponent).
+    #[serde(rename = "n_value")]
     pub n: f64,
     /// Whether E(α) ≤ E(0) on the whole scan (and the refinements).
     pub holds: bool,
@@ -219,6 +224,7 @@ pub fn verdict(lobe: Lobe, n: f64) -> Result<Verdict> {
     };
     Ok(Verdict {
         lobe,
+        n_exact: n.to_string(),
         n,
         holds,
         flat,
@@ -231,18 +237,27 @@ pub fn verdict(lobe: Lobe, n: f64) -> Result<Verdict> {
 }
 
 /// Verdicts for every lobe and exponent of `ns` (see [`exponents`]), in parallel; `progress`
-/// once per verdict.
+/// once per verdict. The scan runs at the double nearest each exponent (rounded to nearest:
+/// rug's `Rational::to_f64` truncates, and 9/10 would be scanned at 0.8999999999999999); the
+/// verdict names the exponent exactly as well.
 ///
 /// # Errors
 /// As [`verdict`].
-pub fn check(lobes: &[Lobe], ns: &[f64], progress: &(dyn Fn() + Sync)) -> Result<Vec<Verdict>> {
-    let jobs: Vec<(Lobe, f64)> = lobes
+pub fn check(
+    lobes: &[Lobe],
+    ns: &[Rational],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Verdict>> {
+    let jobs: Vec<(Lobe, &Rational)> = lobes
         .iter()
-        .flat_map(|&l| ns.iter().map(move |&n| (l, n)))
+        .flat_map(|&l| ns.iter().map(move |n| (l, n)))
         .collect();
     jobs.par_iter()
         .map(|&(l, n)| {
-            let v = verdict(l, n);
+            let v = verdict(l, rug::Float::with_val(53, n).to_f64()).map(|mut v| {
+                v.n_exact = n.to_string();
+                v
+            });
             progress();
             v
         })

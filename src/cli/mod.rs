@@ -1,8 +1,10 @@
-//! The command line's own parts: argument definitions, clap errors as one line, progress display.
+//! The command line's own parts: argument definitions, their validation into requests, clap
+//! errors as one line, progress display.
 
 pub mod args;
 pub mod commands;
 pub mod progress;
+pub mod request;
 
 /// A clap error as the one line `brdfnorm: …` the README promises, with clap's "did you mean"
 /// when it has one; help and version requests are not errors and print as clap renders them.
