@@ -804,4 +804,23 @@ fn json_documents_name_the_lobe_and_the_exponent_both_ways() {
     assert_eq!(v["quantity"], "factor");
     assert_eq!(v["exact"], "2/π");
     assert_eq!(v["value"], "0.636619772368");
+    // albedo --check-max: the stepped exponents 0, 3/10, 3/5, 9/10 are exact strings, each
+    // beside its nearest double.
+    let o = brdfnorm(&[
+        "albedo",
+        "phong",
+        "--check-max",
+        "--n",
+        "0..=1",
+        "--step",
+        "0.3",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let rows = v.as_array().unwrap();
+    let ns: Vec<&str> = rows.iter().map(|r| r["n"].as_str().unwrap()).collect();
+    assert_eq!(ns, ["0", "3/10", "3/5", "9/10"]);
+    assert_eq!(rows[3]["n_value"], 0.9);
+    assert!(rows.iter().all(|r| r["lobe"] == "phong"));
 }
