@@ -729,7 +729,13 @@ fn negative_and_fractional_arguments_get_their_own_answers() {
         );
     }
     // A decimal step is exact: 0.3 three times is 0.9, printed as 0.9.
-    let o = brdfnorm(&[
+    let o = check_max_in_steps_of_three_tenths(&[]);
+    assert!(stdout(&o).contains("0..=0.9 "), "{}", stdout(&o));
+}
+
+/// `albedo phong --check-max --n 0..=1 --step 0.3` and `more`, which must succeed.
+fn check_max_in_steps_of_three_tenths(more: &[&str]) -> Output {
+    let mut args = vec![
         "albedo",
         "phong",
         "--check-max",
@@ -737,9 +743,11 @@ fn negative_and_fractional_arguments_get_their_own_answers() {
         "0..=1",
         "--step",
         "0.3",
-    ]);
+    ];
+    args.extend(more);
+    let o = brdfnorm(&args);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(stdout(&o).contains("0..=0.9 "), "{}", stdout(&o));
+    o
 }
 
 #[test]
@@ -806,17 +814,7 @@ fn json_documents_name_the_lobe_and_the_exponent_both_ways() {
     assert_eq!(v["value"], "0.636619772368");
     // albedo --check-max: the stepped exponents 0, 3/10, 3/5, 9/10 are exact strings, each
     // beside its nearest double.
-    let o = brdfnorm(&[
-        "albedo",
-        "phong",
-        "--check-max",
-        "--n",
-        "0..=1",
-        "--step",
-        "0.3",
-        "--json",
-    ]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let o = check_max_in_steps_of_three_tenths(&["--json"]);
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let rows = v.as_array().unwrap();
     let ns: Vec<&str> = rows.iter().map(|r| r["n"].as_str().unwrap()).collect();
