@@ -97,6 +97,10 @@ fn superscript(e: i32) -> String {
 
 /// An entry's error, or the resolution it is below (never a false `0%`).
 pub fn table_percent(e: &crate::study::approximations::Entry) -> String {
+    if e.zero {
+        // Decided exactly, not below a resolution.
+        return "0 (exact)".into();
+    }
     resolved_percent(e.rel, e.resolved)
 }
 

@@ -38,6 +38,10 @@ pub struct Approximation {
     pub from: f64,
     #[serde(skip)]
     eval: fn(&Float) -> Float,
+    /// π·A(n), exactly: every approximation in use is a rational function over π, so at an
+    /// integer n it equals F(n) exactly iff π·F(n) is this rational.
+    #[serde(skip)]
+    times_pi: fn(&Rational) -> Rational,
 }
 
 fn over_8pi(x: Float) -> Float {
@@ -50,12 +54,13 @@ fn over_2pi(x: Float) -> Float {
 
 /// The approximations for a lobe, most widely used first.
 pub fn for_lobe(lobe: Lobe) -> Vec<Approximation> {
-    let a = |formula, source, from, eval| Approximation {
+    let a = |formula, source, from, eval, times_pi| Approximation {
         lobe,
         formula,
         source,
         from,
         eval,
+        times_pi,
     };
     match lobe {
         Lobe::BlinnPhongBrdf => vec![
@@ -64,32 +69,37 @@ pub fn for_lobe(lobe: Lobe) -> Vec<Approximation> {
                 "the Blinn-Phong BRDF normalization quoted in real-time rendering texts and engines",
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 8u32)),
+                |n| Rational::from(n + 8u32) / 8u32,
             ),
             a(
                 "(n+2)/(8π)",
                 "the leading term alone (the factor of the lobe without the cosine, large n)",
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 2u32)),
+                |n| Rational::from(n + 2u32) / 8u32,
             ),
             a(
                 "(n+6+8/n)/(8π)",
-                "the large-n asymptotic form of docs/math.md (error O(2^(−n/2)))",
+                "the large-n asymptotic form of the exact factor, its error of the order of 2^(−n/2)",
                 1.0,
                 |n| over_8pi(Float::with_val(P, n + 6u32) + Float::with_val(P, 8u32 / n)),
+                |n| (Rational::from(n + 6u32) + Rational::from(8u32 / n)) / 8u32,
             ),
         ],
         Lobe::BlinnPhong => vec![
             a(
                 "(n+2)/(8π)",
-                "drops the 2^(−(n+2)/2) term of the exact factor",
+                "the exact factor without its term 2^(−(n+2)/2)",
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 2u32)),
+                |n| Rational::from(n + 2u32) / 8u32,
             ),
             a(
                 "(n+8)/(8π)",
                 "the BRDF approximation applied to the lobe without the cosine",
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 8u32)),
+                |n| Rational::from(n + 8u32) / 8u32,
             ),
         ],
         Lobe::Phong => vec![a(
@@ -97,12 +107,14 @@ pub fn for_lobe(lobe: Lobe) -> Vec<Approximation> {
             "the modified (BRDF) Phong factor applied to the original lobe",
             0.0,
             |n| over_2pi(Float::with_val(P, n + 2u32)),
+            |n| Rational::from(n + 2u32) / 2u32,
         )],
         Lobe::PhongBrdf => vec![a(
             "(n+1)/(2π)",
             "the original Phong factor applied to the BRDF lobe",
             0.0,
             |n| over_2pi(Float::with_val(P, n + 1u32)),
+            |n| Rational::from(n + 1u32) / 2u32,
         )],
     }
 }
@@ -130,6 +142,8 @@ pub struct Entry {
     /// Whether |r(n)| is above the 200-bit evaluation's resolution ([`EXACT_BELOW`]); when not,
     /// `rel` is noise and the report says "below 10⁻⁵⁵" rather than a number.
     pub resolved: bool,
+    /// Whether A(n) = F(n) exactly, decided in Q(√2) against the exact factor (then r = 0).
+    pub zero: bool,
 }
 
 /// What the analysis finds.
@@ -152,6 +166,19 @@ fn rel(a: &Approximation, n: &Float) -> Result<Float> {
     let q = n.to_rational().expect("finite");
     let f = factor_approx(a.lobe, &q, P)?;
     Ok(Float::with_val(P, (a.eval)(n) / f.mid()) - 1u32)
+}
+
+/// Whether A(k) = F(k) exactly: π·F(k) from the exact route is rational (no √2, no ln 2 part)
+/// and equals π·A(k).
+fn exactly_equal(a: &Approximation, k: u32) -> Result<bool> {
+    use crate::lobe::{Factor, closed};
+    let f = closed::energy::<Rational>(a.lobe, i64::from(k))?.factor();
+    Ok(match f {
+        Factor::Algebraic { times_pi } => {
+            *times_pi.b() == 0 && *times_pi.a() == (a.times_pi)(&Rational::from(k))
+        }
+        Factor::Reciprocal { .. } => false,
+    })
 }
 
 /// The scan: a step of 1/20 up to 40, then 300 log-spaced points to 10⁶.
@@ -270,6 +297,7 @@ pub fn analyze(a: &Approximation) -> Result<Analysis> {
             approx: ten_digits(&approx),
             rel: r,
             resolved: r.abs() >= EXACT_BELOW,
+            zero: exactly_equal(a, k)?,
         });
     }
     Ok(Analysis {
