@@ -139,7 +139,12 @@ fn phong(w: Affine, lobe_text: &str) -> Result<Vec<Step>, OutOfClass> {
         "Iₙ",
         linear.clone(),
         Rule::EvaluateBrackets,
-        "cos^(w+1)(π/2) = 0 needs w + 1 > 0",
+        // The boundary term is −cos^(w+1) θ: it vanishes at π/2 only for w + 1 > 0, said in
+        // the lobe's own exponent (n + 1 or n + 2), never in the kernel's name w.
+        {
+            let w1 = w.add_const(1);
+            format!("cos^({w1})(π/2) = 0 for {w1} > 0")
+        },
     ));
     let solved = solve_linear(&linear, "Iₙ", &mut sides)?;
     steps.push(step(
