@@ -221,7 +221,10 @@ fn the_command_line_tables_checks_and_refuses() {
     let rows = v.as_array().unwrap();
     let exact: Vec<&str> = rows.iter().map(|x| x["n"].as_str().unwrap()).collect();
     assert_eq!(exact, ["1/2", "3/4", "1", "5/4", "3/2", "7/4", "2"]);
-    let ns: Vec<f64> = rows.iter().map(|x| x["n_value"].as_f64().unwrap()).collect();
+    let ns: Vec<f64> = rows
+        .iter()
+        .map(|x| x["n_value"].as_f64().unwrap())
+        .collect();
     assert_eq!(ns, [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]);
     let out = run(&["albedo", "--n", "3"]);
     assert_eq!(out.status.code(), Some(2));

@@ -45,6 +45,9 @@ pub enum Error {
         "'{0}' is not a name a shader accepts: letters, digits and _, not starting with a digit"
     )]
     NotAName(String),
+    /// A page shows a formula whose box was not recorded (the HTML writes MathML from boxes only).
+    #[error("a generated page is inconsistent: {0}")]
+    FormulaWithoutBox(String),
     /// WGSL has no 64-bit float (bad input).
     #[error("WGSL has no f64 type; its constants are f32")]
     WgslHasNoF64,
@@ -88,7 +91,10 @@ impl Error {
             Error::BenchData(_) => true,
             #[cfg(feature = "charts")]
             Error::Chart(_) => false,
-            Error::NotAFileName(_) | Error::Image(_) | Error::BuiltinDerivation(_) => false,
+            Error::NotAFileName(_)
+            | Error::Image(_)
+            | Error::BuiltinDerivation(_)
+            | Error::FormulaWithoutBox(_) => false,
             Error::Lobe(e) => e.is_bad_input(),
             Error::Albedo(e) => e.is_bad_input(),
             Error::Study(e) => e.is_bad_input(),

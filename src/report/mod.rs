@@ -6,9 +6,10 @@ pub mod bundle;
 pub mod chart;
 pub mod command_table;
 pub mod compensation;
+pub mod derivation_layout;
 mod error;
 pub mod files;
-pub mod latex;
+pub mod math_box;
 pub mod shader;
 #[cfg(feature = "docs")]
 pub mod site;
@@ -19,8 +20,6 @@ use std::fmt::Write;
 
 use crate::derivation::check::{ChainReport, StepReport, Strength};
 use crate::verify::{Check, Report};
-use latex::to_latex;
-use typeset::text_latex;
 
 pub use error::{Error, Result};
 
@@ -175,74 +174,6 @@ fn checks_line(st: &StepReport, exact_range: (i64, i64)) -> String {
     parts.join("; ")
 }
 
-/// A step's verdict as compact marks, one per strength that confirmed it, each with its side
-/// conditions in math: `✓ symbolic (n > −1) · ✓ exact (66 integers, −8 ≤ n ≤ 64) · ✓ numeric (3
-/// real n)`. `check` and `cross` are the marks, `m` wraps math (`$…$`) for the output format.
-fn verdict_marks(
-    st: &StepReport,
-    exact_range: (i64, i64),
-    (check, cross): (&str, &str),
-    m: &dyn Fn(&str) -> String,
-    words: &dyn Fn(&str) -> String,
-) -> String {
-    let minus = |s: &str| s.replace('−', "-");
-    if !st.holds {
-        return match &st.witness {
-            Some(w) => format!(
-                "{cross} false: at {} the left side is {} but the right side is {}",
-                m(&format!("n = {}", minus(&w.n.to_string()))),
-                words(&w.lhs),
-                words(&w.rhs)
-            ),
-            None => format!("{cross} false: the two sides differ as functions of n"),
-        };
-    }
-    if st.strength == Strength::Unchecked {
-        return "definition".into();
-    }
-    let mut marks = Vec::new();
-    if st.strength == Strength::Symbolic {
-        let mut conds = Vec::new();
-        if let Some(l) = &st.lower_bound {
-            conds.push(m(&format!("n > {}", minus(l))));
-        }
-        if !st.excluded.is_empty() {
-            let ex: Vec<String> = st.excluded.iter().map(|e| minus(e)).collect();
-            conds.push(m(&format!("n \\ne {}", ex.join(", "))));
-        }
-        let conds = if conds.is_empty() {
-            format!("all {}", m("n"))
-        } else {
-            conds.join(", ")
-        };
-        marks.push(format!("{check} symbolic ({conds})"));
-    }
-    if st.exact_checked > 0 {
-        let mut e = format!(
-            "{check} exact ({} integers, {})",
-            st.exact_checked,
-            m(&format!("{} \\le n \\le {}", exact_range.0, exact_range.1))
-        );
-        if !st.not_applicable.is_empty() {
-            let list: Vec<String> = st.not_applicable.iter().map(i64::to_string).collect();
-            e = format!(
-                "{}; not applicable at {})",
-                e.trim_end_matches(')'),
-                m(&list.join(", "))
-            );
-        }
-        marks.push(e);
-    }
-    if st.numeric_checked > 0 {
-        marks.push(format!(
-            "{check} numeric ({} real {})",
-            st.numeric_checked,
-            m("n")
-        ));
-    }
-    marks.join(" · ")
-}
-
 fn mark(st: &StepReport) -> &'static str {
     match (st.holds, st.strength) {
         (false, _) => "✗",
@@ -297,132 +228,39 @@ pub fn derive_text(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) ->
     s
 }
 
-/// `derive` as Markdown with GitHub math (`$…$`).
+/// `derive` as Markdown with GitHub math: the derivation as one aligned display
+/// ([`derivation_layout`]).
 pub fn derive_markdown(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> String {
-    let mut s = String::new();
-    let _ = writeln!(s, "# Derivation: `{}`\n", r.lobe);
-    let _ = writeln!(s, "| # | step | rule | verification |");
-    let _ = writeln!(s, "|---|---|---|---|");
-    for st in &r.steps {
-        let math = format!("{} = {}", text_latex(&st.subject), text_latex(&st.expr));
-        let mut check = verdict_marks(
-            st,
-            exact_range,
-            ("✓", "✗"),
-            &|x: &str| format!("${x}$"),
-            &|w: &str| w.to_string(),
-        )
-        .replace('|', "\\|");
-        if let (Some(n), Some(v)) = (at, &st.value_at) {
-            check.push_str(&format!("; at $n = {n}$: {v}"));
-        }
-        let rule = if st.note.is_empty() {
-            typeset::rule_latex(st.rule)
-        } else {
-            let note = typeset::note_latex(&st.note, &|w: &str| w.to_string());
-            format!("{} ({note})", typeset::rule_latex(st.rule))
-        };
-        let _ = writeln!(
-            s,
-            "| {} | ${}$ | {} | {} |",
-            st.number,
-            math,
-            rule.replace('|', "\\|"),
-            check
-        );
-    }
-    if let Some(f) = &r.factor {
-        let _ = writeln!(
-            s,
-            "\n$$F(n) = {}$$\n\n{}",
-            text_latex(f),
-            r.symbolic_summary()
-        );
-    }
-    s
+    derive_markdown_with(r, exact_range, at, &mut math_box::MathMap::new())
 }
 
-/// `derive` as a standalone LaTeX document.
+/// [`derive_markdown`], recording every formula's box in `math` (for the HTML backend).
+pub fn derive_markdown_with(
+    r: &ChainReport,
+    exact_range: (i64, i64),
+    at: Option<i64>,
+    math: &mut math_box::MathMap,
+) -> String {
+    let l = derivation_layout::layout(r, exact_range, at);
+    format!(
+        "# Derivation: `{}`\n\n{}",
+        r.lobe,
+        derivation_layout::markdown(&l, math)
+    )
+}
+
+/// `derive` as a standalone LaTeX document: the derivation as one `align*` with the rules as
+/// tags ([`derivation_layout`]).
 pub fn derive_latex(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> String {
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "\\documentclass{{article}}\n\\usepackage{{amsmath,amssymb}}\n\\begin{{document}}"
-    );
-    let _ = writeln!(s, "\\section*{{Derivation: \\texttt{{{}}}}}", r.lobe);
-    // One align per derivation: each step's rule and verdict as an \intertext line above its
-    // formula, so the aligned formulas stay as wide as the mathematics and no wider.
-    let _ = writeln!(s, "\\begin{{align*}}");
-    let mut prev = "";
-    for st in &r.steps {
-        let lhs = if st.subject == prev {
-            String::new()
-        } else {
-            text_latex(&st.subject)
-        };
-        prev = &st.subject;
-        let verdict = verdict_marks(
-            st,
-            exact_range,
-            ("$\\checkmark$", "$\\times$"),
-            &|x: &str| format!("${x}$"),
-            &latex_text,
-        )
-        .replace('·', "\\textperiodcentered{}");
-        let at_n = match (at, &st.value_at) {
-            (Some(n), Some(v)) => format!("; at $n = {n}$: {}", latex_text(v)),
-            _ => String::new(),
-        };
-        let note = if st.note.is_empty() {
-            String::new()
-        } else {
-            format!(" ({})", typeset::note_latex(&st.note, &latex_text))
-        };
-        let _ = writeln!(
-            s,
-            "\\intertext{{\\small ({}) {}{note}. {verdict}{at_n}.}}",
-            st.number,
-            typeset::rule_latex(st.rule),
-        );
-        let _ = writeln!(s, "{lhs} &= {} \\\\", text_latex(&st.expr));
-    }
-    let _ = writeln!(s, "\\end{{align*}}");
-    if let Some(f) = &r.factor {
-        let _ = writeln!(s, "\\[ F(n) = {} \\]", text_latex(f));
-    }
-    let _ = writeln!(s, "\\end{{document}}");
-    s
+    let l = derivation_layout::layout(r, exact_range, at);
+    format!(
+        "\\documentclass{{article}}\n\\usepackage{{amsmath,amssymb}}\n\\begin{{document}}\n\
+         \\section*{{Derivation: \\texttt{{{}}}}}\n{}\\end{{document}}\n",
+        r.lobe,
+        derivation_layout::latex(&l)
+    )
 }
 
-/// Text-mode LaTeX: math symbols inside `$…$`, specials escaped.
-pub(crate) fn latex_text(t: &str) -> String {
-    let mut out = String::new();
-    for ch in t.chars() {
-        match ch {
-            '&' | '%' | '#' | '_' | '{' | '}' => {
-                out.push('\\');
-                out.push(ch);
-            }
-            'π' | 'θ' | 'φ' | 'ω' | '≠' | '∫' | '√' | '·' | '−' | '∈' | 'Ω' | '′' | '²' | 'ₙ'
-            | '₀' | 'ₕ' | '↦' | '≤' | '>' | '<' | '^' => {
-                let m = match ch {
-                    '∈' => "\\in ".to_string(),
-                    '′' => "'".to_string(),
-                    'ₙ' => "_n".to_string(),
-                    '₀' => "_0".to_string(),
-                    'ₕ' => "_h".to_string(),
-                    '↦' => "\\mapsto ".to_string(),
-                    '≤' => "\\le ".to_string(),
-                    '^' => "\\hat{}".to_string(),
-                    other => to_latex(&other.to_string()),
-                };
-                out.push_str(&format!("${m}$"));
-            }
-            other => out.push(other),
-        }
-    }
-    out
-}
 /// The plural-aware count: "1 step", "2 steps".
 fn count(n: usize, one: &str, many: &str) -> String {
     if n == 1 {

@@ -7,13 +7,14 @@
 
 use std::fmt::Write as _;
 
+use super::math_box::{MathBox, MathMap, Prose, mathml_element, record};
 use super::{Error, Result};
 use crate::derivation::builtin::derivation;
 use crate::derivation::check::{CheckConfig, check};
 use crate::lobe::{Exponent, Lobe, closed};
 use crate::lobe::{Quantity, binary, digits};
 use crate::numeric::binary::Binary;
-use crate::report::{derive_markdown, shader};
+use crate::report::shader;
 use crate::study::approximations;
 
 /// One generated page: its path relative to the site root, and its text.
@@ -23,34 +24,92 @@ pub struct Page {
     pub path: String,
     /// The Markdown.
     pub text: String,
+    /// Every formula of the Markdown, by its LaTeX: the HTML backend writes MathML from these
+    /// boxes (a formula missing here is an error, never translated from its LaTeX).
+    pub math: MathMap,
 }
 
 /// The committed bench run the speed page is drawn from (docs/bench/points.json), built in so
 /// that the site can be generated from any directory and by an installed binary.
 pub const BENCH_DATA: &str = include_str!("../../docs/bench/points.json");
 
-fn lobe_latex(lobe: Lobe) -> (&'static str, &'static str, &'static str) {
+/// A lobe as its pages introduce it, all from the checked derivation: the lobe at L = N (the
+/// integrand of the definition), the derived factor, and the exponents it holds for.
+struct Header {
+    lobe: MathBox,
+    factor: MathBox,
+    domain: Prose,
+}
+
+/// What the index takes from a lobe's checked derivation, and the lobe's page.
+struct LobeSection {
+    lobe: Lobe,
+    steps: usize,
+    header: Header,
+    summary: Prose,
+    page: Page,
+}
+
+fn header(lobe: Lobe, r: &crate::derivation::check::ChainReport) -> Header {
+    use super::math_box::Op;
+    use super::typeset::{text_box, typeset};
+    use crate::derivation::parser::{Ast, parse_expr};
+    let first = r.steps.first().map(|s| s.expr.as_str()).unwrap_or("");
+    let lobe_box = match parse_expr(first) {
+        Ok(Ast::Hemisphere(body)) => typeset(&body),
+        _ => text_box(first),
+    };
+    let n = || MathBox::letter("n");
+    let num = |s: &str| super::typeset::text_box_inline(s);
+    let rel = |op, v: &str| MathBox::Row(vec![n(), MathBox::Op(op), num(v)]);
+    let mut domain = Prose::default();
+    let ln2 = MathBox::Apply {
+        func: "ln",
+        power: None,
+        arg: Box::new(MathBox::Num("2".into())),
+    };
     match lobe {
-        Lobe::Phong => (r"\cos^n\theta", r"\frac{n+1}{2\pi}", "n > −1"),
-        Lobe::PhongBrdf => (r"\cos^{n+1}\theta", r"\frac{n+2}{2\pi}", "n > −2"),
-        Lobe::BlinnPhongBrdf => (
-            r"\cos^n(\theta/2)\,\cos\theta",
-            r"\frac{(n+2)(n+4)}{8\pi\,(2^{-n/2}+n)}",
-            "all real n (ln 2 at n = −2, −4)",
-        ),
-        Lobe::BlinnPhong => (
-            r"\cos^n(\theta/2)",
-            r"\frac{n+2}{8\pi\,(1-2^{-(n+2)/2})}",
-            "all real n (ln 2 at n = −2)",
-        ),
+        Lobe::Phong => {
+            domain.push_math(rel(Op::Gt, "-1"));
+        }
+        Lobe::PhongBrdf => {
+            domain.push_math(rel(Op::Gt, "-2"));
+        }
+        Lobe::BlinnPhongBrdf => {
+            domain.push_text("every real ").push_math(n());
+            domain.push_text(" (with ").push_math(ln2).push_text(" at ");
+            domain.push_math(MathBox::Row(vec![
+                n(),
+                MathBox::Op(Op::Eq),
+                num("-2"),
+                MathBox::Op(Op::Comma),
+                num("-4"),
+            ]));
+            domain.push_text(")");
+        }
+        Lobe::BlinnPhong => {
+            domain.push_text("every real ").push_math(n());
+            domain.push_text(" (with ").push_math(ln2).push_text(" at ");
+            domain.push_math(rel(Op::Eq, "-2")).push_text(")");
+        }
+    }
+    Header {
+        lobe: lobe_box,
+        factor: r
+            .factor
+            .as_deref()
+            .map_or_else(|| MathBox::Text("not derived".into()), text_box),
+        domain,
     }
 }
 
 /// The exponents of the factor tables: 0, 1, 2, 4, …, 1024.
 pub const TABLE_N: [i64; 12] = [0, 1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024];
 
-fn md_escape(s: &str) -> String {
-    s.replace('|', "\\|")
+/// A formula for a Markdown table cell: recorded, and its `|` escaped so that GitHub's table
+/// does not split the cell at it.
+fn md_cell_math(b: &MathBox, math: &mut MathMap) -> String {
+    format!("${}$", record(b, math).replace('|', "\\|"))
 }
 
 /// The `.deriv` examples shipped with the tool, checked on the format page.
@@ -110,26 +169,43 @@ pub fn markdown_site(bench_json: &str) -> Result<Vec<Page>> {
     let cfg = CheckConfig::default();
     // The pages share nothing, so they are computed side by side: the four derivation checks,
     // the stability map, the albedo curves and check, and the example files.
-    let lobe_pages = || -> Result<Vec<(Lobe, usize, String, Page)>> {
+    let lobe_pages = || -> Result<Vec<LobeSection>> {
         use rayon::prelude::*;
         Lobe::ALL
             .par_iter()
             .map(|&lobe| {
                 let r = check(&derivation(lobe)?, &cfg, None);
                 let page = lobe_page(lobe, &r, cfg.exact)?;
-                Ok((lobe, r.steps.len(), r.symbolic_summary(), page))
+                let summary = super::derivation_layout::summary(&r);
+                Ok(LobeSection {
+                    lobe,
+                    steps: r.steps.len(),
+                    header: header(lobe, &r),
+                    summary,
+                    page,
+                })
             })
             .collect()
     };
     let (lobes, (stability, (albedo, format))) = rayon::join(lobe_pages, || {
         rayon::join(stability_pages, || rayon::join(albedo_pages, format_page))
     });
-    for (lobe, steps, summary, page) in lobes? {
-        let (l, f, dom) = lobe_latex(lobe);
+    let mut math = MathMap::new();
+    for LobeSection {
+        lobe,
+        steps,
+        header: h,
+        summary,
+        page,
+    } in lobes?
+    {
         let _ = writeln!(
             index,
-            "| [{lobe}](lobes/{lobe}.md) | ${l}$ | ${f}$ | {dom} | {steps} steps: {} |",
-            md_escape(&summary)
+            "| [{lobe}](lobes/{lobe}.md) | {} | {} | {} | {steps} steps, {} |",
+            md_cell_math(&h.lobe, &mut math),
+            md_cell_math(&h.factor, &mut math),
+            h.domain.markdown(&mut math),
+            summary.markdown(&mut math)
         );
         pages.push(page);
     }
@@ -153,6 +229,7 @@ pub fn markdown_site(bench_json: &str) -> Result<Vec<Page>> {
         Page {
             path: "index.md".into(),
             text: index,
+            math,
         },
     );
     Ok(pages)
@@ -163,13 +240,35 @@ fn lobe_page(
     r: &crate::derivation::check::ChainReport,
     exact: (i64, i64),
 ) -> Result<Page> {
-    let (l, f, dom) = lobe_latex(lobe);
+    use super::math_box::{Op, markdown_text};
+    let mut math = MathMap::new();
+    let h = header(lobe, r);
+    let n_is = |v: &str| {
+        MathBox::Row(vec![
+            MathBox::letter("n"),
+            MathBox::Op(Op::Eq),
+            super::typeset::text_box_inline(v),
+        ])
+    };
+    let mut intro = Prose::text("The lobe at ");
+    intro.push_math(MathBox::Row(vec![
+        MathBox::letter("L"),
+        MathBox::Op(Op::Eq),
+        MathBox::letter("N"),
+    ]));
+    intro.push_text(" is ").push_math(h.lobe.clone());
+    intro.push_text(", for ").extend(h.domain.clone());
+    intro.push_text(". The derivation below gives its normalization factor.");
     let mut s = format!(
-        "[index](../index.md)\n\n# {lobe}\n\nLobe at L = N: ${l}$. Normalization factor \
-         $F(n) = {f}$, for {dom}.\n\n"
+        "[index](../index.md)\n\n# {lobe}\n\n{}\n\n",
+        intro.markdown(&mut math)
     );
     // The derivation page's own heading is one level too high here.
-    let deriv = derive_markdown(r, exact, None).replacen("# Derivation", "## Derivation", 1);
+    let deriv = super::derive_markdown_with(r, exact, None, &mut math).replacen(
+        "# Derivation",
+        "## Derivation",
+        1,
+    );
     s.push_str(&deriv);
     let _ = writeln!(
         s,
@@ -178,11 +277,12 @@ fn lobe_page(
     for &k in &TABLE_N {
         let n = Exponent::from_integer(k);
         let e = closed::energy::<rug::Rational>(lobe, k)?;
-        let ex = super::typeset::factor_latex(&e.factor());
-        let ex = if ex.len() > 160 {
-            format!("({} characters)", ex.len())
+        let b = super::typeset::factor_box(&e.factor());
+        let tex = super::math_box::latex(&b);
+        let ex = if tex.len() > 160 {
+            format!("({} characters)", tex.len())
         } else {
-            format!("${ex}$")
+            md_cell_math(&b, &mut math)
         };
         let v = digits(lobe, Quantity::Factor, &n, 20)?;
         let f32v = binary(lobe, Quantity::Factor, &n, Binary::F32)? as f32;
@@ -191,30 +291,35 @@ fn lobe_page(
     let _ = writeln!(s, "\n## Approximations\n");
     for a in approximations::for_lobe(lobe) {
         let an = approximations::analyze(&a)?;
-        let fm = a.formula.replace('π', r"\pi");
-        let _ = writeln!(s, "### ${fm}$\n\n{}.\n", a.source);
-        match &an.over {
-            Some(e) => {
-                let _ = writeln!(
-                    s,
-                    "- overestimates (energy gain) by at most {} at n = {}",
-                    super::studies::percent(e.rel, 7).trim_start_matches('+'),
-                    e.at
-                );
+        // In a heading, a formula on the line (a stacked fraction would shrink to script size).
+        let formula = super::typeset::text_box_inline(a.formula);
+        let _ = writeln!(
+            s,
+            "### ${}$\n\n{}.\n",
+            record(&formula, &mut math),
+            super::typeset::note_prose(a.source).markdown(&mut math)
+        );
+        let mut extreme = |e: Option<&approximations::Extreme>, what: &str, sign: f64| {
+            let mut p = Prose::default();
+            match e {
+                Some(e) => {
+                    p.push_text(&format!(
+                        "- {what} by at most {} at ",
+                        super::studies::percent(sign * e.rel, 7).trim_start_matches('+')
+                    ));
+                    p.push_math(n_is(&e.at.to_string()));
+                }
+                None => {
+                    p.push_text(&format!(
+                        "- never {}",
+                        what.split(' ').next().unwrap_or(what)
+                    ));
+                }
             }
-            None => s.push_str("- never overestimates\n"),
-        }
-        match &an.under {
-            Some(e) => {
-                let _ = writeln!(
-                    s,
-                    "- underestimates (energy loss) by at most {} at n = {}",
-                    super::studies::percent(-e.rel, 7).trim_start_matches('+'),
-                    e.at
-                );
-            }
-            None => s.push_str("- never underestimates\n"),
-        }
+            let _ = writeln!(s, "{}", p.markdown(&mut math));
+        };
+        extreme(an.over.as_ref(), "overestimates (energy gain)", 1.0);
+        extreme(an.under.as_ref(), "underestimates (energy loss)", -1.0);
         let _ = writeln!(
             s,
             "\n| n | exact F(n) | approximation | relative error |\n|---|---|---|---|"
@@ -226,7 +331,7 @@ fn lobe_page(
                 e.n,
                 e.exact,
                 e.approx,
-                super::studies::table_percent(e)
+                markdown_text(&super::studies::table_percent(e))
             );
         }
         s.push('\n');
@@ -234,6 +339,7 @@ fn lobe_page(
     Ok(Page {
         path: format!("lobes/{lobe}.md"),
         text: s,
+        math,
     })
 }
 
@@ -255,7 +361,11 @@ fn svg_page(
     path: String,
     svg: std::result::Result<String, super::chart::ChartError>,
 ) -> Result<Page> {
-    Ok(Page { path, text: svg? })
+    Ok(Page {
+        path,
+        text: svg?,
+        math: MathMap::new(),
+    })
 }
 
 fn bench_pages(json: &str) -> Result<Vec<Page>> {
@@ -280,6 +390,7 @@ fn bench_pages(json: &str) -> Result<Vec<Page>> {
         Page {
             path: format!("bench/{name}"),
             text: String::from_utf8_lossy(&f.bytes).into_owned(),
+            math: MathMap::new(),
         }
     };
     for (lobe, n) in keys {
@@ -310,6 +421,7 @@ fn bench_pages(json: &str) -> Result<Vec<Page>> {
     pages.push(Page {
         path: "bench.md".into(),
         text: s,
+        math: MathMap::new(),
     });
     Ok(pages)
 }
@@ -351,9 +463,9 @@ fn stability_pages() -> Result<Vec<Page>> {
                 s,
                 "| {} | {} | {worst} | {:e} | {} |",
                 r.source,
-                md_escape(&r.what),
+                super::math_box::markdown_text(&r.what),
                 r.worst_n,
-                md_escape(&fails.join("; "))
+                super::math_box::markdown_text(&fails.join("; "))
             );
         }
         s.push('\n');
@@ -361,6 +473,7 @@ fn stability_pages() -> Result<Vec<Page>> {
     pages.push(Page {
         path: "stability.md".into(),
         text: s,
+        math: MathMap::new(),
     });
     Ok(pages)
 }
@@ -394,6 +507,7 @@ fn albedo_pages() -> Result<Vec<Page>> {
     pages.push(Page {
         path: "albedo.md".into(),
         text: s,
+        math: MathMap::new(),
     });
     Ok(pages)
 }
@@ -428,6 +542,7 @@ fn format_page() -> Page {
     Page {
         path: "deriv-format.md".into(),
         text: s,
+        math: MathMap::new(),
     }
 }
 
@@ -438,39 +553,36 @@ fn format_page() -> Page {
 /// # Errors
 /// As [`markdown_site`].
 pub fn html_site(bench_json: &str) -> Result<Vec<Page>> {
-    Ok(markdown_site(bench_json)?
+    markdown_site(bench_json)?
         .into_iter()
-        .map(|p| match p.path.strip_suffix(".md") {
-            Some(stem) => Page {
-                path: format!("{stem}.html"),
-                text: to_html(&p.text, stem),
-            },
-            None => p,
+        .map(|p| {
+            Ok(match p.path.strip_suffix(".md") {
+                Some(stem) => Page {
+                    path: format!("{stem}.html"),
+                    text: to_html(&p.text, stem, &p.math)?,
+                    math: MathMap::new(),
+                },
+                None => p,
+            })
         })
-        .collect())
+        .collect()
 }
 
-/// LaTeX to MathML; an expression the converter does not take is shown as its TeX in `<code>`
-/// (never silently dropped).
-fn mathml(tex: &str, display: bool) -> String {
-    use latex2mathml::{DisplayStyle, latex_to_mathml};
-    let style = if display {
-        DisplayStyle::Block
-    } else {
-        DisplayStyle::Inline
-    };
-    // The converter knows neither delimiter sizing (\left, \Big) nor \tfrac and \le; they only
-    // adjust size, so they are dropped or mapped to what it knows. Thin spaces (\,) it keeps.
-    let simple = tex
-        .replace(r"\left", "")
-        .replace(r"\right", "")
-        .replace(r"\Big", "")
-        .replace(r"\tfrac", r"\frac")
-        .replace(r"\le ", r"\leq ");
-    match latex_to_mathml(&simple, style) {
-        // It reports some failures inside an Ok, as text.
-        Ok(m) if !m.contains("PARSE ERROR") => m,
-        _ => format!("<code>{}</code>", html_escape(tex)),
+/// The MathML of a formula of the page, from its box.
+///
+/// # Errors
+/// [`Error::Internal`] when the Markdown shows a formula that was not recorded with its box: the
+/// HTML never translates LaTeX.
+fn mathml(tex: &str, display: bool, math: &MathMap, stem: &str) -> Result<String> {
+    match math.get(tex.trim()) {
+        Some(b) if display => Ok(format!(
+            "<div class=\"display\">{}</div>",
+            mathml_element(b, true)
+        )),
+        Some(b) => Ok(mathml_element(b, false)),
+        None => Err(Error::FormulaWithoutBox(format!(
+            "{stem}: the formula ${tex}$ has no box to write MathML from"
+        ))),
     }
 }
 
@@ -509,7 +621,9 @@ nav.toc ul{margin:.3em 0;padding-left:1.2em}nav.toc li{margin:.1em 0}\
 th{border-bottom:2px solid var(--fg);text-align:left}td,th{padding:.3em .7em;vertical-align:top}\
 tr:nth-child(even) td{background:var(--zebra)}td{border-bottom:1px solid var(--rule)}\
 code,pre{background:var(--code);font-size:.92em}pre{padding:.6em;overflow-x:auto}img{max-width:100%}math{font-size:1.08em}\
-@media print{nav.site{display:none}body{max-width:none;background:#fff;color:#000}a{color:#000}img{filter:none}tr:nth-child(even) td{background:#f2f2f2}}";
+.display{overflow-x:auto;margin:1em 0}.display math{font-size:1em}\
+@media (max-width:40em){body{padding:0 .6em 2em}.display math{font-size:.85em}}\
+@media print{nav.site,nav.toc{display:none}.display{overflow:visible}.display math{font-size:.8em}body{max-width:none;background:#fff;color:#000}a{color:#000}img{filter:none}tr:nth-child(even) td{background:#f2f2f2}}";
 
 /// A heading's anchor: lowercase letters and digits, runs of anything else as one `-`.
 fn slug(text: &str) -> String {
@@ -524,33 +638,37 @@ fn slug(text: &str) -> String {
     out.trim_end_matches('-').to_string()
 }
 
-fn to_html(md: &str, stem: &str) -> String {
+fn to_html(md: &str, stem: &str, math: &MathMap) -> Result<String> {
     use pulldown_cmark::{CowStr, Event, HeadingLevel, Options, Parser, Tag, TagEnd, html};
     let opts = Options::ENABLE_TABLES | Options::ENABLE_MATH;
     let mut events: Vec<Event> = Parser::new_ext(md, opts)
-        .map(|e| match e {
-            Event::InlineMath(t) => Event::InlineHtml(CowStr::from(mathml(&t, false))),
-            Event::DisplayMath(t) => Event::Html(CowStr::from(mathml(&t, true))),
-            Event::Start(Tag::Link {
-                link_type,
-                dest_url,
-                title,
-                id,
-            }) => {
-                let dest = match dest_url.strip_suffix(".md") {
-                    Some(s) => CowStr::from(format!("{s}.html")),
-                    None => dest_url,
-                };
+        .map(|e| {
+            Ok(match e {
+                Event::InlineMath(t) => {
+                    Event::InlineHtml(CowStr::from(mathml(&t, false, math, stem)?))
+                }
+                Event::DisplayMath(t) => Event::Html(CowStr::from(mathml(&t, true, math, stem)?)),
                 Event::Start(Tag::Link {
                     link_type,
-                    dest_url: dest,
+                    dest_url,
                     title,
                     id,
-                })
-            }
-            e => e,
+                }) => {
+                    let dest = match dest_url.strip_suffix(".md") {
+                        Some(s) => CowStr::from(format!("{s}.html")),
+                        None => dest_url,
+                    };
+                    Event::Start(Tag::Link {
+                        link_type,
+                        dest_url: dest,
+                        title,
+                        id,
+                    })
+                }
+                e => e,
+            })
         })
-        .collect();
+        .collect::<Result<_>>()?;
     // Anchors on every heading, and the contents of the page from its second and third levels.
     let mut toc = Vec::new();
     let mut i = 0;
@@ -625,13 +743,13 @@ fn to_html(md: &str, stem: &str) -> String {
         .find_map(|l| l.strip_prefix("# "))
         .unwrap_or(stem)
         .replace('`', "");
-    format!(
+    Ok(format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>{}</title>\n\
          <style>{CSS}</style>\n</head>\n<body>\n<nav class=\"site\">{}</nav>\n{body}</body>\n</html>\n",
         html_escape(&title),
         nav.join("")
-    )
+    ))
 }
 
 /// The site's lobe pages as one standalone LaTeX document (`brdfnorm.tex`): per lobe the checked
@@ -640,7 +758,7 @@ fn to_html(md: &str, stem: &str) -> String {
 /// # Errors
 /// As [`markdown_site`].
 pub fn latex_document() -> Result<Vec<super::bundle::File>> {
-    use crate::report::{derive_latex, latex_text};
+    use crate::report::derive_latex;
     let mut figures = Vec::new();
     let mut s = String::from(
         "\\documentclass{article}\n\\usepackage{amsmath,amssymb,booktabs,graphicx}\n\\usepackage[margin=2cm]{geometry}\n\
@@ -655,13 +773,17 @@ pub fn latex_document() -> Result<Vec<super::bundle::File>> {
         let body = derive_latex(&r, cfg.exact, None);
         let start = body.find("\\section*").unwrap_or(0);
         let end = body.rfind("\\end{document}").unwrap_or(body.len());
-        let (_, f, dom) = lobe_latex(lobe);
-        let _ = writeln!(
-            s,
-            "\\section{{\\texttt{{{lobe}}}}}\n$F(n) = {f}$, for {}. Verdict: {}.\n",
-            latex_text(dom),
-            latex_text(&r.symbolic_summary())
-        );
+        let h = header(lobe, &r);
+        let mut intro = Prose::text("The lobe at ");
+        intro.push_math(MathBox::Row(vec![
+            MathBox::letter("L"),
+            MathBox::Op(super::math_box::Op::Eq),
+            MathBox::letter("N"),
+        ]));
+        intro.push_text(" is ").push_math(h.lobe.clone());
+        intro.push_text(", for ").extend(h.domain.clone());
+        intro.push_text(".");
+        let _ = writeln!(s, "\\section{{\\texttt{{{lobe}}}}}\n{}\n", intro.latex());
         s.push_str(&body[start..end].replacen("\\section*", "\\subsection*", 1));
         let _ = writeln!(
             s,
@@ -669,8 +791,9 @@ pub fn latex_document() -> Result<Vec<super::bundle::File>> {
         );
         for &k in &TABLE_N {
             let n = Exponent::from_integer(k);
-            let ex =
-                super::typeset::factor_latex(&closed::energy::<rug::Rational>(lobe, k)?.factor());
+            let ex = super::math_box::latex(&super::typeset::factor_box(
+                &closed::energy::<rug::Rational>(lobe, k)?.factor(),
+            ));
             let ex = if ex.len() > 80 {
                 format!("({} characters)", ex.len())
             } else {
@@ -712,8 +835,8 @@ pub fn latex_document() -> Result<Vec<super::bundle::File>> {
             let _ = writeln!(
                 s,
                 "\\item ${}$ ({}): {over}; {under}.",
-                a.formula.replace('π', "\\pi"),
-                latex_text(a.source)
+                super::math_box::latex(&super::typeset::text_box_inline(a.formula)),
+                super::typeset::note_prose(a.source).latex()
             );
         }
         s.push_str("\\end{itemize}\n");
@@ -747,4 +870,20 @@ pub fn files(pages: Vec<Page>) -> Vec<super::bundle::File> {
             bytes: p.text.into_bytes(),
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_formula_without_its_box_is_an_error_not_a_translation() {
+        let r = to_html("the value $x + 1$ here", "p", &MathMap::new());
+        assert!(matches!(r, Err(Error::FormulaWithoutBox(_))), "{r:?}");
+        let mut math = MathMap::new();
+        let b = super::super::typeset::text_box("x + 1");
+        let tex = record(&b, &mut math);
+        let html = to_html(&format!("the value ${tex}$ here"), "p", &math).unwrap();
+        assert!(html.contains("<mi>x</mi><mo>+</mo><mn>1</mn>"), "{html}");
+    }
 }

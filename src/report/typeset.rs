@@ -1,12 +1,25 @@
-//! The one typesetting of an expression: LaTeX math from the reader's tree, written as a
-//! mathematician would — fractions as `\frac` (`\tfrac` in exponents), `\,d\theta` before a
-//! differential, `\Big[ … \Big]_0^1` brackets, parentheses only where precedence needs them,
-//! `\cos^{n}\theta`, `2^{-n/2}`, `\sqrt{…}` — and the inverse of the LaTeX reader: what it writes,
-//! [`crate::derivation::parser::parse_expr_in`] reads back to the same tree
+//! The one typesetting of an expression: the reader's tree set into the box model of
+//! [`super::math_box`] as a mathematician would write it — display fractions as `\frac`, every
+//! quotient inside an exponent or a limit with a slash (`2^{-(n+4)/2}`), delimiters that grow
+//! only around tall content, `\,d\theta` before a differential, limits on a sized bracket,
+//! parentheses only where precedence needs them, `\cos^{n}\theta`, `\sqrt{…}` — and from the box
+//! both LaTeX ([`latex`]) and MathML ([`mathml`]). The LaTeX is the inverse of the LaTeX reader:
+//! what it writes, [`crate::derivation::parser::parse_expr_in`] reads back to the same tree
 //! (`tests/typeset_round_trip.rs` holds it to that over random trees and every built-in step).
 
+use super::math_box::{self, Delim, Inline, MathBox, Op, Prose};
 use crate::derivation::parser::{Ast, Func};
 use crate::derivation::tokens::GREEK;
+
+/// Where a formula is set: on the line, or in a script (an exponent or a limit), where every
+/// quotient is written with a slash and nothing is stacked.
+#[derive(Clone, Copy)]
+struct Ctx {
+    script: bool,
+}
+
+const LINE: Ctx = Ctx { script: false };
+const SCRIPT: Ctx = Ctx { script: true };
 
 /// The binding strength of a node: what may stand unparenthesized where.
 fn prec(a: &Ast) -> u8 {
@@ -21,74 +34,128 @@ fn prec(a: &Ast) -> u8 {
     }
 }
 
-fn paren(s: &str) -> String {
-    format!("\\left({s}\\right)")
+/// Delimiters around `body`, growing with it when it is tall.
+fn fence(delim: Delim, body: MathBox) -> MathBox {
+    let stretch = body.is_tall();
+    MathBox::Fenced {
+        delim,
+        body: Box::new(body),
+        stretch,
+    }
 }
 
-fn wrap(a: &Ast, min: u8) -> String {
-    let s = latex(a);
-    if prec(a) < min { paren(&s) } else { s }
+fn wrap(a: &Ast, min: u8, cx: Ctx) -> MathBox {
+    let b = boxed(a, cx);
+    if prec(a) < min {
+        fence(Delim::Paren, b)
+    } else {
+        b
+    }
 }
 
 /// A variable or claim name: one Latin letter as is, a Greek letter by its command, anything
-/// longer in `\mathrm{…}` (the reader takes a run of letters as a product of one-letter names).
-fn name(s: &str) -> String {
+/// longer upright (the reader takes a run of italic letters as a product of one-letter names).
+fn name(s: &str) -> MathBox {
     // f′ is f', F* is F^*: the marks the reader joins to a name, written back as TeX writes them.
     if let Some(base) = s.strip_suffix('′') {
-        return format!("{}'", name(base));
+        return MathBox::Primed {
+            base: Box::new(name(base)),
+            primes: 1,
+        };
     }
     if let Some(base) = s.strip_suffix('*') {
-        return format!("{{{}}}^*", name(base));
+        return MathBox::Scripts {
+            base: Box::new(MathBox::Row(vec![name(base)])),
+            sub: None,
+            sup: Some(Box::new(MathBox::Ident {
+                tex: "*".into(),
+                text: "\u{2217}".into(),
+            })),
+        };
     }
     if s == "φ" {
-        return "\\varphi".into();
+        return MathBox::Ident {
+            tex: "\\varphi".into(),
+            text: "φ".into(),
+        };
     }
     if let Some((cmd, _)) = GREEK.iter().find(|(_, g)| *g == s) {
-        return format!("\\{cmd}");
+        return MathBox::Ident {
+            tex: format!("\\{cmd}"),
+            text: s.into(),
+        };
     }
     if s.chars().count() == 1 && s.chars().all(|c| c.is_ascii_alphabetic()) {
-        return s.to_string();
+        return MathBox::letter(s);
     }
     // Iₙ, read as I_n: a letter with a one-character subscript.
     if let Some((head, sub)) = s.split_once('_')
         && head.chars().count() == 1
         && sub.chars().count() == 1
     {
-        return format!("{}_{sub}", name(head));
+        return MathBox::Scripts {
+            base: Box::new(name(head)),
+            sub: Some(Box::new(name(sub))),
+            sup: None,
+        };
     }
-    format!("\\mathrm{{{s}}}")
+    MathBox::Word(s.into())
 }
 
-fn number(v: &rug::Rational) -> String {
-    if *v.denom() == 1 {
-        return v.to_string();
-    }
-    match crate::derivation::parser::terminating_decimal(v) {
-        Some(d) => d,
-        None => format!("\\left({}/{}\\right)", v.numer(), v.denom()),
-    }
-}
-
-/// The LaTeX of an exponent: `n/2` between single symbols, `\tfrac` otherwise, never a tower.
-fn exponent(b: &Ast) -> String {
-    let simple = |a: &Ast| prec(a) >= 5 && !matches!(a, Ast::Div(..) | Ast::Call(..));
-    match b {
-        Ast::Div(x, y) if simple(x) && simple(y) => format!("{}/{}", latex(x), latex(y)),
-        // −n/2 and −(n+4)/2 are read as (−n)/2: keep that shape, inline.
-        Ast::Div(x, y) if simple(y) && matches!(x.as_ref(), Ast::Neg(_)) => match x.as_ref() {
-            Ast::Neg(inner) if simple(inner) => format!("-{}/{}", latex(inner), latex(y)),
-            Ast::Neg(inner) => format!("-({})/{}", latex(inner), latex(y)),
-            other => format!("\\tfrac{{{}}}{{{}}}", latex(other), latex(y)),
-        },
-        Ast::Div(x, y) => format!("\\tfrac{{{}}}{{{}}}", latex(x), latex(y)),
-        Ast::Neg(x) if matches!(x.as_ref(), Ast::Div(..)) => format!("-{}", exponent(x)),
-        other => latex(other),
+fn number(v: &rug::Rational) -> MathBox {
+    let magnitude = |v: &rug::Rational| -> MathBox {
+        if *v.denom() == 1 {
+            return MathBox::Num(v.numer().to_string());
+        }
+        match crate::derivation::parser::terminating_decimal(v) {
+            Some(d) => MathBox::Num(d),
+            None => MathBox::Fenced {
+                delim: Delim::Paren,
+                body: Box::new(MathBox::Row(vec![
+                    MathBox::Num(v.numer().to_string()),
+                    MathBox::Op(Op::Slash),
+                    MathBox::Num(v.denom().to_string()),
+                ])),
+                stretch: false,
+            },
+        }
+    };
+    if v.cmp0().is_lt() {
+        MathBox::Row(vec![MathBox::Op(Op::Neg), magnitude(&-v.clone())])
+    } else {
+        magnitude(v)
     }
 }
 
-/// Whether a factor's LaTeX would run into the one before it (a digit after a digit, a letter
-/// after a command name): then the product is written with `\cdot`.
-/// `right_tex` is `right` typeset (unparenthesized), passed in so it is computed once.
+/// A single symbol: a number, a name, π.
+fn simple(a: &Ast) -> bool {
+    prec(a) >= 5 && !matches!(a, Ast::Div(..) | Ast::Call(..))
+}
+
+/// `x/y` on one line, the way a quotient is written in a script or a function's argument:
+/// each side parenthesized unless it is a single symbol (`-(n+4)/2` keeps the reader's shape,
+/// the negation of the numerator).
+fn slash(x: &Ast, y: &Ast, cx: Ctx) -> MathBox {
+    let side = |a: &Ast| {
+        if simple(a) {
+            boxed(a, cx)
+        } else {
+            MathBox::Fenced {
+                delim: Delim::Paren,
+                body: Box::new(boxed(a, cx)),
+                stretch: false,
+            }
+        }
+    };
+    let num = match x {
+        Ast::Neg(inner) => MathBox::Row(vec![MathBox::Op(Op::Neg), side(inner)]),
+        other => side(other),
+    };
+    MathBox::Row(vec![num, MathBox::Op(Op::Slash), side(y)])
+}
+
+/// Whether a factor's LaTeX would run into the one before it (a digit after a digit, a number
+/// or a sign after a factor): then the product is written with `\cdot`.
 fn needs_dot(left: &str, right: &Ast, right_tex: &str) -> bool {
     let l = left.chars().last();
     let r = right_tex.chars().next();
@@ -99,31 +166,272 @@ fn needs_dot(left: &str, right: &Ast, right_tex: &str) -> bool {
 
 fn func(f: Func) -> &'static str {
     match f {
-        Func::Cos => "\\cos",
-        Func::Sin => "\\sin",
-        Func::Sqrt => "\\sqrt",
-        Func::Exp => "\\exp",
-        Func::Ln => "\\ln",
+        Func::Cos => "cos",
+        Func::Sin => "sin",
+        Func::Sqrt => "sqrt",
+        Func::Exp => "exp",
+        Func::Ln => "ln",
     }
 }
 
-/// A function's argument: a single letter bare (`\cos\theta`), anything else in parentheses.
-fn argument(a: &Ast) -> String {
+/// A function's argument: a single symbol bare (`\cos\theta`), a quotient of two symbols on the
+/// line (`\cos(\theta/2)`), anything else in parentheses.
+fn argument(a: &Ast, cx: Ctx) -> MathBox {
     match a {
-        // `\cos\theta`, but `\cos t`: a letter would run into the command's name.
-        Ast::Var(_) => {
-            let v = latex(a);
-            if v.starts_with('\\') {
-                v
-            } else {
-                format!(" {v}")
+        Ast::Var(_) => boxed(a, cx),
+        Ast::Div(x, y) if simple(x) && simple(y) => MathBox::Fenced {
+            delim: Delim::Paren,
+            body: Box::new(slash(x, y, cx)),
+            stretch: false,
+        },
+        other => fence(Delim::Paren, boxed(other, cx)),
+    }
+}
+
+fn product(x: &Ast, y: &Ast, cx: Ctx) -> MathBox {
+    // On a script's line a quotient next to a factor would be misread (`1/2 n`): fence it.
+    let operand = |a: &Ast, min: u8| {
+        if cx.script && matches!(a, Ast::Div(..)) {
+            fence(Delim::Paren, boxed(a, cx))
+        } else {
+            wrap(a, min, cx)
+        }
+    };
+    let l = operand(x, 2);
+    let r = operand(y, 3);
+    let (lt, rt) = (math_box::latex(&l), math_box::latex(&r));
+    if needs_dot(&lt, y, &rt) {
+        return MathBox::Row(vec![l, MathBox::Op(Op::Dot), r]);
+    }
+    let function = ["\\cos", "\\sin", "\\ln", "\\exp", "\\int", "\\left[", "["]
+        .iter()
+        .any(|f| rt.starts_with(f));
+    // Only a parenthesis of text size: a growing one is clearly not an argument.
+    let paren = rt.starts_with('(');
+    let operator = ["\\cos", "\\sin", "\\ln", "\\exp", "\\int"]
+        .iter()
+        .any(|f| rt.starts_with(f));
+    if operator && !lt.ends_with("\\pi") && !lt.chars().all(|c| c.is_ascii_digit()) {
+        // cos θ sin θ: the space TeX sets before an operator by itself, and MathML must be told.
+        MathBox::Row(vec![l, MathBox::OperatorGap, r])
+    } else if (function || paren) && lt.ends_with("\\pi") && !operator {
+        // A thin space between π and a parenthesis or bracket (8π (n + 2)), so neither reads
+        // as an argument.
+        MathBox::Row(vec![l, MathBox::ThinSpace, r])
+    } else if function && !lt.ends_with("\\pi") && !lt.chars().all(|c| c.is_ascii_digit()) {
+        MathBox::Row(vec![l, MathBox::ThinSpace, r])
+    } else {
+        MathBox::Row(vec![l, r])
+    }
+}
+
+fn boxed(a: &Ast, cx: Ctx) -> MathBox {
+    match a {
+        Ast::Num(v) => number(v),
+        Ast::Var(s) => name(s),
+        Ast::Pi => MathBox::Ident {
+            tex: "\\pi".into(),
+            text: "π".into(),
+        },
+        Ast::Neg(x) => MathBox::Row(vec![MathBox::Op(Op::Neg), wrap(x, 4, cx)]),
+        Ast::Add(x, y) => MathBox::Row(vec![wrap(x, 1, cx), MathBox::Op(Op::Plus), wrap(y, 2, cx)]),
+        Ast::Sub(x, y) => {
+            MathBox::Row(vec![wrap(x, 1, cx), MathBox::Op(Op::Minus), wrap(y, 2, cx)])
+        }
+        Ast::Mul(x, y) => product(x, y, cx),
+        Ast::Div(x, y) if cx.script => slash(x, y, cx),
+        Ast::Div(x, y) => MathBox::Frac {
+            num: Box::new(boxed(x, cx)),
+            den: Box::new(boxed(y, cx)),
+            small: false,
+        },
+        Ast::Pow(b, e) => {
+            let sup = Some(Box::new(boxed(e, SCRIPT)));
+            match b.as_ref() {
+                // cosⁿθ: the power on the function name.
+                Ast::Call(f @ (Func::Cos | Func::Sin), x) => MathBox::Apply {
+                    func: func(*f),
+                    power: sup,
+                    arg: Box::new(argument(x, cx)),
+                },
+                // A fraction, a root or a call as a base reads as powering its last box.
+                Ast::Div(..) | Ast::Call(..) | Ast::Int { .. } | Ast::Bracket { .. } => {
+                    MathBox::Scripts {
+                        base: Box::new(fence(Delim::Paren, boxed(b, cx))),
+                        sub: None,
+                        sup,
+                    }
+                }
+                _ => MathBox::Scripts {
+                    base: Box::new(wrap(b, 5, cx)),
+                    sub: None,
+                    sup,
+                },
             }
         }
-        other => paren(&latex(other)),
+        Ast::Call(Func::Sqrt, x) => MathBox::Sqrt(Box::new(boxed(x, cx))),
+        Ast::Call(f, x) => MathBox::Apply {
+            func: func(*f),
+            power: None,
+            arg: Box::new(argument(x, cx)),
+        },
+        Ast::Int { body, var, lo, hi } => MathBox::Row(vec![
+            MathBox::Scripts {
+                base: Box::new(MathBox::Integral),
+                sub: Some(Box::new(boxed(lo, SCRIPT))),
+                sup: Some(Box::new(boxed(hi, SCRIPT))),
+            },
+            boxed(body, cx),
+            MathBox::ThinSpace,
+            MathBox::Differential(Box::new(name(var))),
+        ]),
+        Ast::Hemisphere(b) => MathBox::Row(vec![
+            MathBox::Scripts {
+                base: Box::new(MathBox::Integral),
+                sub: Some(Box::new(MathBox::Ident {
+                    tex: "\\Omega".into(),
+                    text: "Ω".into(),
+                })),
+                sup: None,
+            },
+            boxed(b, cx),
+            MathBox::ThinSpace,
+            MathBox::Differential(Box::new(name("ω"))),
+        ]),
+        Ast::Bracket { body, var, lo, hi } => {
+            let lo = match var {
+                Some(v) => MathBox::Row(vec![name(v), MathBox::Op(Op::Eq), boxed(lo, SCRIPT)]),
+                None => boxed(lo, SCRIPT),
+            };
+            MathBox::Scripts {
+                base: Box::new(fence(Delim::Bracket, boxed(body, cx))),
+                sub: Some(Box::new(lo)),
+                sup: Some(Box::new(boxed(hi, SCRIPT))),
+            }
+        }
     }
 }
 
-/// LaTeX math for `a`, read back by the LaTeX reader to the same tree.
+/// Where a factor goes in a product as a mathematician orders it: numbers and numeric
+/// fractions, then π, then sums (a coefficient in parentheses: `(n + 1) I_n`, which after a name
+/// would read as its argument), then single variables, then everything compound —
+/// `\frac{4t}{n+2}(…)^{…}`, `t\,(…)^{…}`.
+fn rank(a: &Ast) -> u8 {
+    match a {
+        Ast::Pi => 1,
+        a if constant(a) => 0,
+        Ast::Div(x, _) if constant(x) => 0,
+        Ast::Add(..) | Ast::Sub(..) => 2,
+        Ast::Var(_) => 3,
+        _ => 4,
+    }
+}
+
+/// A number or π, or a product or quotient of them (`8π`, `−2`, `3/4`).
+fn constant(a: &Ast) -> bool {
+    match a {
+        Ast::Num(_) | Ast::Pi => true,
+        Ast::Neg(x) => constant(x),
+        Ast::Mul(x, y) | Ast::Div(x, y) => constant(x) && constant(y),
+        _ => false,
+    }
+}
+
+fn factors(a: &Ast, out: &mut Vec<Ast>) {
+    match a {
+        Ast::Mul(x, y) => {
+            factors(x, out);
+            factors(y, out);
+        }
+        other => out.push(present(other)),
+    }
+}
+
+fn product_of(fs: Vec<Ast>) -> Ast {
+    let mut it = fs.into_iter();
+    let first = it.next().unwrap_or(Ast::Num(1.into()));
+    it.fold(first, |acc, f| Ast::Mul(Box::new(acc), Box::new(f)))
+}
+
+/// The tree as it is presented: every product's factors in the order of [`rank`] (a stable
+/// sort, so factors of one rank keep their order), and a numeric fraction followed by single
+/// symbols taking them into its numerator — `4/(n+2)·P·t` is presented as `(4t)/(n+2)·P`.
+/// Only commutativity and associativity of the product are used, so the presented tree equals
+/// the given one for every n (`tests/typeset_round_trip.rs` has the kernel check that).
+///
+/// ```
+/// use brdfnorm::derivation::parser::parse_expr;
+/// use brdfnorm::report::typeset::present;
+/// let a = parse_expr("4/(n+2)*((1+t)/2)^((n+2)/2)*t").unwrap();
+/// assert_eq!(present(&a), parse_expr("(4*t)/(n+2)*((1+t)/2)^((n+2)/2)").unwrap());
+/// ```
+pub fn present(a: &Ast) -> Ast {
+    let b = |x: &Ast| Box::new(present(x));
+    match a {
+        Ast::Mul(..) => {
+            let mut fs = Vec::new();
+            factors(a, &mut fs);
+            fs.sort_by_key(rank);
+            // A leading numeric fraction takes the symbols after it into its numerator.
+            if let Some(Ast::Div(num, den)) = fs.first()
+                && matches!(num.as_ref(), Ast::Num(_))
+            {
+                let symbols = fs[1..]
+                    .iter()
+                    .take_while(|f| matches!(f, Ast::Pi | Ast::Var(_)))
+                    .count();
+                if symbols > 0 {
+                    let (num, den) = (num.as_ref().clone(), den.as_ref().clone());
+                    let rest = fs.split_off(1 + symbols);
+                    // 1·t is t.
+                    let mut top = if matches!(&num, Ast::Num(v) if *v == 1) {
+                        Vec::new()
+                    } else {
+                        vec![num]
+                    };
+                    top.extend(fs.drain(1..));
+                    let mut out = vec![Ast::Div(Box::new(product_of(top)), Box::new(den))];
+                    out.extend(rest);
+                    return product_of(out);
+                }
+            }
+            product_of(fs)
+        }
+        Ast::Num(_) | Ast::Var(_) | Ast::Pi => a.clone(),
+        Ast::Neg(x) => Ast::Neg(b(x)),
+        Ast::Add(x, y) => Ast::Add(b(x), b(y)),
+        Ast::Sub(x, y) => Ast::Sub(b(x), b(y)),
+        Ast::Div(x, y) => Ast::Div(b(x), b(y)),
+        Ast::Pow(x, y) => Ast::Pow(b(x), b(y)),
+        Ast::Call(f, x) => Ast::Call(*f, b(x)),
+        Ast::Int { body, var, lo, hi } => Ast::Int {
+            body: b(body),
+            var: var.clone(),
+            lo: b(lo),
+            hi: b(hi),
+        },
+        Ast::Hemisphere(x) => Ast::Hemisphere(b(x)),
+        Ast::Bracket { body, var, lo, hi } => Ast::Bracket {
+            body: b(body),
+            var: var.clone(),
+            lo: b(lo),
+            hi: b(hi),
+        },
+    }
+}
+
+/// The box of `a` as presented ([`present`]), from which both backends write.
+pub fn typeset(a: &Ast) -> MathBox {
+    boxed(&present(a), LINE)
+}
+
+/// The box of `a` for a formula set inside a sentence: quotients on the line (`\theta/2`), as
+/// in a script, so that the line's spacing is not broken by a stacked fraction.
+pub fn typeset_inline(a: &Ast) -> MathBox {
+    boxed(&present(a), SCRIPT)
+}
+
+/// LaTeX math for `a`, read back by the LaTeX reader to the presented tree ([`present`]).
 ///
 /// ```
 /// use brdfnorm::derivation::parser::parse_expr;
@@ -131,149 +439,248 @@ fn argument(a: &Ast) -> String {
 /// let a = parse_expr("8*pi/(n + 2)*(1 - 4/(n + 4)*(1 - 2^(-(n + 4)/2)))").unwrap();
 /// assert_eq!(
 ///     latex(&a),
-///     "\\frac{8\\pi}{n + 2}\\left(1 - \\frac{4}{n + 4}\\left(1 - 2^{-(n + 4)/2}\\right)\\right)"
+///     "\\frac{8\\pi}{n + 2}\\left(1 - \\frac{4}{n + 4}(1 - 2^{-(n + 4)/2})\\right)"
 /// );
 /// let b = parse_expr("int(cos(theta)^n*sin(theta), theta, 0, pi/2)").unwrap();
-/// assert_eq!(latex(&b), "\\int_{0}^{\\pi/2} \\cos^{n}\\theta\\,\\sin\\theta\\,d\\theta");
+/// assert_eq!(latex(&b), "\\int_{0}^{\\pi/2}\\cos^{n}\\theta\\sin\\theta\\,d\\theta");
+/// let c = parse_expr("((1+t)/2)^((n+2)/2)").unwrap();
+/// assert_eq!(latex(&c), "\\left(\\frac{1 + t}{2}\\right)^{(n + 2)/2}");
 /// ```
 pub fn latex(a: &Ast) -> String {
-    match a {
-        Ast::Num(v) => number(v),
-        Ast::Var(s) => name(s),
-        Ast::Pi => "\\pi".into(),
-        Ast::Neg(x) => format!("-{}", wrap(x, 4)),
-        Ast::Add(x, y) => format!("{} + {}", wrap(x, 1), wrap(y, 2)),
-        Ast::Sub(x, y) => format!("{} - {}", wrap(x, 1), wrap(y, 2)),
-        Ast::Mul(x, y) => {
-            let l = wrap(x, 2);
-            // y typeset once: a second latex(y) inside needs_dot would double the work at every
-            // level of a right-nested product.
-            let ry = latex(y);
-            let r = if prec(y) < 3 { paren(&ry) } else { ry.clone() };
-            let function = ["\\cos", "\\sin", "\\ln", "\\exp", "\\int", "\\Big["]
-                .iter()
-                .any(|f| r.starts_with(f));
-            if needs_dot(&l, y, &ry) {
-                format!("{l} \\cdot {r}")
-            } else if function && !l.ends_with("\\pi") && !l.chars().all(|c| c.is_ascii_digit()) {
-                // A thin space between a factor and a function or integral (cos θ sin θ),
-                // which MathML does not add on its own.
-                format!("{l}\\,{r}")
-            } else if l.ends_with(|c: char| c.is_ascii_alphabetic()) && !r.starts_with('\\') {
-                format!("{l} {r}")
-            } else {
-                format!("{l}{r}")
-            }
-        }
-        Ast::Div(x, y) => format!("\\frac{{{}}}{{{}}}", latex(x), latex(y)),
-        Ast::Pow(b, e) => match b.as_ref() {
-            // cosⁿθ: the power on the function name.
-            Ast::Call(f @ (Func::Cos | Func::Sin), x) => {
-                format!("{}^{{{}}}{}", func(*f), exponent(e), argument(x))
-            }
-            // A fraction, a root or a call as a base reads as powering its last box: parenthesize.
-            Ast::Div(..) | Ast::Call(..) | Ast::Int { .. } | Ast::Bracket { .. } => {
-                format!("{}^{{{}}}", paren(&latex(b)), exponent(e))
-            }
-            _ => format!("{}^{{{}}}", wrap(b, 5), exponent(e)),
-        },
-        Ast::Call(Func::Sqrt, x) => format!("\\sqrt{{{}}}", latex(x)),
-        Ast::Call(f, x) => format!("{}{}", func(*f), argument(x)),
-        Ast::Int { body, var, lo, hi } => format!(
-            "\\int_{{{}}}^{{{}}} {}\\,d{}",
-            exponent(lo),
-            exponent(hi),
-            latex(body),
-            name(var)
-        ),
-        Ast::Hemisphere(b) => format!("\\int_\\Omega {}\\,d\\omega", latex(b)),
-        Ast::Bracket { body, var, lo, hi } => {
-            let lo = match var {
-                Some(v) => format!("{}={}", name(v), exponent(lo)),
-                None => exponent(lo),
-            };
-            format!("\\Big[{}\\Big]_{{{lo}}}^{{{}}}", latex(body), exponent(hi))
-        }
-    }
+    math_box::latex(&typeset(a))
 }
 
-/// The LaTeX of an expression given as the kernel's or the reader's plain text: parsed, then
-/// typeset by [`latex`]; text the reader does not take (a name with a Unicode subscript, `Iₙ`)
-/// is transliterated instead.
+/// MathML for `a` (the content of a `<math>` element), from the same box as [`latex`].
 ///
 /// ```
-/// use brdfnorm::report::typeset::text_latex;
-/// assert_eq!(text_latex("(n+1)/(2π)"), "\\frac{n + 1}{2\\pi}");
-/// assert_eq!(text_latex("Iₙ"), "I_n");
+/// use brdfnorm::derivation::parser::parse_expr;
+/// use brdfnorm::report::typeset::mathml;
+/// let a = parse_expr("n - 1").unwrap();
+/// assert_eq!(mathml(&a), "<mrow><mi>n</mi><mo>\u{2212}</mo><mn>1</mn></mrow>");
 /// ```
-pub fn text_latex(text: &str) -> String {
+pub fn mathml(a: &Ast) -> String {
+    math_box::mathml(&typeset(a))
+}
+
+/// The box of an expression given as the kernel's or the reader's plain text, parsed and
+/// typeset; text the reader does not take (a name with a Unicode subscript, `Iₙ`) is set as the
+/// name it spells.
+///
+/// ```
+/// use brdfnorm::report::math_box::latex;
+/// use brdfnorm::report::typeset::text_box;
+/// assert_eq!(latex(&text_box("(n+1)/(2π)")), "\\frac{n + 1}{2\\pi}");
+/// assert_eq!(latex(&text_box("Iₙ")), "I_{n}");
+/// ```
+pub fn text_box(text: &str) -> MathBox {
     match crate::derivation::parser::parse_expr(text) {
-        Ok(a) => latex(&a),
-        Err(_) => super::latex::to_latex(text)
-            .replace('ₙ', "_n")
-            .trim()
-            .to_string(),
+        Ok(a) => typeset(&a),
+        Err(_) => name(text.trim().replace('ₙ', "_n").as_str()),
     }
 }
 
-/// A step's rule as text with its formula typeset (text mode, math in `$…$`): the same in the
-/// LaTeX document and in the Markdown pages, never transliterated from the plain-text
-/// description.
+/// [`text_box`] in a sentence ([`typeset_inline`]).
+pub fn text_box_inline(text: &str) -> MathBox {
+    match crate::derivation::parser::parse_expr(text) {
+        Ok(a) => typeset_inline(&a),
+        Err(_) => name(text.trim().replace('ₙ', "_n").as_str()),
+    }
+}
+
+/// [`text_box`] as LaTeX.
+pub fn text_latex(text: &str) -> String {
+    math_box::latex(&text_box(text))
+}
+
+fn ident(tex: &str, text: &str) -> MathBox {
+    MathBox::Ident {
+        tex: tex.into(),
+        text: text.into(),
+    }
+}
+
+fn theta() -> MathBox {
+    ident("\\theta", "θ")
+}
+
+fn differential(v: MathBox) -> MathBox {
+    MathBox::Differential(Box::new(v))
+}
+
+fn sin_theta() -> MathBox {
+    MathBox::Apply {
+        func: "sin",
+        power: None,
+        arg: Box::new(theta()),
+    }
+}
+
+/// A step's rule as the right-hand column of a paper states it: short, its formula typeset.
 ///
 /// ```
 /// use brdfnorm::derivation::Rule;
-/// use brdfnorm::report::typeset::rule_latex;
+/// use brdfnorm::report::typeset::rule_prose;
 /// assert_eq!(
-///     rule_latex(Rule::HalfAngle),
-///     "half-angle formula $\\cos\\tfrac{\\theta}{2} = \\sqrt{\\tfrac{1 + \\cos\\theta}{2}}$"
+///     rule_prose(Rule::SphericalCoordinates).latex(),
+///     "$d\\omega = \\sin\\theta\\,d\\theta\\,d\\varphi$"
 /// );
+/// assert_eq!(rule_prose(Rule::IntegrationByParts).latex(), "by parts");
 /// ```
-pub fn rule_latex(rule: crate::derivation::Rule) -> String {
+pub fn rule_prose(rule: crate::derivation::Rule) -> Prose {
     use crate::derivation::Rule;
+    let math = |b: MathBox| {
+        let mut p = Prose::default();
+        p.push_math(b);
+        p
+    };
+    let eq = |l: MathBox, r: MathBox| MathBox::Row(vec![l, MathBox::Op(Op::Eq), r]);
     match rule {
-        Rule::Definition => "definition (energy at $L = N$)",
-        Rule::SphericalCoordinates => {
-            "spherical coordinates, $d\\omega = \\sin\\theta\\,d\\theta\\,d\\varphi$"
+        Rule::Definition => Prose::text("definition"),
+        Rule::SphericalCoordinates => math(eq(
+            differential(ident("\\omega", "ω")),
+            MathBox::Row(vec![
+                sin_theta(),
+                MathBox::ThinSpace,
+                differential(theta()),
+                MathBox::ThinSpace,
+                differential(ident("\\varphi", "φ")),
+            ]),
+        )),
+        Rule::AzimuthIntegral => {
+            let mut p = Prose::text("independent of ");
+            p.push_math(ident("\\varphi", "φ"));
+            p
         }
-        Rule::AzimuthIntegral => "integrand of $\\theta$ only: $\\int_0^{2\\pi} d\\varphi = 2\\pi$",
-        Rule::HalfAngle => {
-            "half-angle formula $\\cos\\tfrac{\\theta}{2} = \\sqrt{\\tfrac{1 + \\cos\\theta}{2}}$"
+        Rule::HalfAngle => Prose::text("half-angle formula"),
+        Rule::Substitution => {
+            let t = MathBox::letter("t");
+            let mut p = math(eq(
+                t.clone(),
+                MathBox::Apply {
+                    func: "cos",
+                    power: None,
+                    arg: Box::new(theta()),
+                },
+            ));
+            p.push_text(", ");
+            p.push_math(eq(
+                differential(t),
+                MathBox::Row(vec![
+                    MathBox::Op(Op::Neg),
+                    sin_theta(),
+                    MathBox::ThinSpace,
+                    differential(theta()),
+                ]),
+            ));
+            p
         }
-        Rule::Substitution => "substitution $t = \\cos\\theta$, $dt = -\\sin\\theta\\,d\\theta$",
-        Rule::SwapBounds => "swap the bounds, changing the sign",
-        Rule::IntegrationByParts => "integration by parts",
-        Rule::FactorConstant => "factor out a constant",
-        Rule::PowerRule => "power rule",
-        Rule::EvaluateBrackets => "evaluate the brackets",
-        Rule::Simplify => "simplify",
-        Rule::SolveLinear => "solve the linear equation for the integral",
-        Rule::SubstituteValue => "substitute the value of the integral",
-        Rule::Reciprocal => "normalization factor $F = 1/E$",
+        Rule::SwapBounds => Prose::text("swap the bounds"),
+        Rule::IntegrationByParts => Prose::text("by parts"),
+        Rule::FactorConstant => Prose::text("constant factor"),
+        Rule::PowerRule => Prose::text("power rule"),
+        Rule::EvaluateBrackets => Prose::text("evaluate the brackets"),
+        Rule::Simplify => Prose::text("simplify"),
+        Rule::SolveLinear => Prose::text("solve for the integral"),
+        Rule::SubstituteValue => Prose::text("substitute the integral's value"),
+        Rule::Reciprocal => math(eq(
+            MathBox::letter("F"),
+            MathBox::Row(vec![
+                MathBox::Num("1".into()),
+                MathBox::Op(Op::Slash),
+                MathBox::letter("E"),
+            ]),
+        )),
     }
-    .to_string()
 }
 
-/// A step's note (`f = t, g′ = ((1+t)/2)^(n/2)`, `valid for 0 ≤ θ ≤ π`) as text with math: each
-/// comma-, colon- or semicolon-separated piece whose sides of `=`, `≤` or `↦` all parse is
-/// typeset as one formula; words stay words, passed through `words` (the caller's escaping).
+/// The identity a rule applies, where it has one a reader wants to see: the half-angle formula,
+/// the azimuth integral.
 ///
 /// ```
-/// use brdfnorm::report::typeset::note_latex;
-/// let n = note_latex("f = t, g′ = ((1+t)/2)^(n/2): f′ = 1", &|w| w.to_string());
-/// assert_eq!(n, "$f = t$, $g' = \\left(\\frac{1 + t}{2}\\right)^{n/2}$: $f' = 1$");
+/// use brdfnorm::derivation::Rule;
+/// use brdfnorm::report::math_box::latex;
+/// use brdfnorm::report::typeset::rule_formula;
+/// let f = rule_formula(Rule::HalfAngle).unwrap();
+/// assert_eq!(latex(&f), "\\cos(\\theta/2) = \\sqrt{(1 + \\cos\\theta)/2}");
 /// ```
-pub fn note_latex(note: &str, words: &dyn Fn(&str) -> String) -> String {
-    let mut out = String::new();
-    let mut piece = String::new();
-    let flush = |piece: &mut String, out: &mut String| {
-        if !piece.is_empty() {
-            out.push_str(&piece_latex(piece, words));
-            piece.clear();
+pub fn rule_formula(rule: crate::derivation::Rule) -> Option<MathBox> {
+    use crate::derivation::Rule;
+    use crate::derivation::parser::parse_expr;
+    let eq = |l: MathBox, r: MathBox| MathBox::Row(vec![l, MathBox::Op(Op::Eq), r]);
+    match rule {
+        Rule::HalfAngle => Some(eq(
+            typeset_inline(&parse_expr("cos(θ/2)").ok()?),
+            typeset_inline(&parse_expr("sqrt((1 + cos(θ))/2)").ok()?),
+        )),
+        Rule::AzimuthIntegral => {
+            let two_pi = typeset_inline(&parse_expr("2π").ok()?);
+            Some(eq(
+                MathBox::Row(vec![
+                    MathBox::Scripts {
+                        base: Box::new(MathBox::Integral),
+                        sub: Some(Box::new(MathBox::Num("0".into()))),
+                        sup: Some(Box::new(two_pi.clone())),
+                    },
+                    differential(ident("\\varphi", "φ")),
+                ]),
+                two_pi,
+            ))
         }
-    };
+        _ => None,
+    }
+}
+
+/// A step's note (`f = t, g′ = ((1+t)/2)^(n/2)`, `valid for 0 ≤ θ ≤ π`) as prose: each comma-,
+/// colon- or semicolon-separated piece whose sides of `=`, `≤` or `↦` all parse is one formula
+/// (set as in a sentence); words stay words.
+///
+/// ```
+/// use brdfnorm::report::typeset::note_prose;
+/// let n = note_prose("f = t, g′ = ((1+t)/2)^(n/2): f′ = 1");
+/// assert_eq!(n.latex(), "$f = t$, $g' = ((1 + t)/2)^{n/2}$: $f' = 1$");
+/// assert_eq!(note_prose("valid for 0 ≤ θ ≤ π").latex(), "valid for $0 \\le \\theta \\le \\pi$");
+/// ```
+pub fn note_prose(note: &str) -> Prose {
+    let mut out = Prose::default();
+    let mut piece = String::new();
     let mut depth = 0i32;
     let chars: Vec<char> = note.chars().collect();
-    for (i, &ch) in chars.iter().enumerate() {
+    let mut i = 0;
+    while i < chars.len() {
+        let ch = chars[i];
+        // A parenthetical remark after a space, `(R = N, R·V = cos θ)`, is prose of its own.
+        if ch == '(' && depth == 0 && (i == 0 || chars[i - 1] == ' ') {
+            let mut d = 0;
+            let close = (i..chars.len()).find(|&j| {
+                match chars[j] {
+                    '(' => d += 1,
+                    ')' => d -= 1,
+                    _ => {}
+                }
+                d == 0
+            });
+            // Only a remark: its group is followed by a space or punctuation (not `^`, `/`) and
+            // holds a comma or a word; `((1+t)/2)^(n/2)` stays one formula.
+            let remark = close.filter(|&j| {
+                let after = chars.get(j + 1);
+                let inner: String = chars[i + 1..j].iter().collect();
+                matches!(after, None | Some(' ' | ',' | '.' | ';' | ':'))
+                    && (inner.contains(',')
+                        || inner.split(|c: char| !c.is_ascii_alphabetic()).any(is_word))
+            });
+            if let Some(j) = remark {
+                out.extend(piece_prose(&piece));
+                if piece.ends_with(' ') {
+                    out.push_text(" ");
+                }
+                piece.clear();
+                out.push_text("(");
+                out.extend(note_prose(&chars[i + 1..j].iter().collect::<String>()));
+                out.push_text(")");
+                i = j + 1;
+                continue;
+            }
+        }
         match ch {
             '(' | '[' | '{' => depth += 1,
             ')' | ']' | '}' => depth -= 1,
@@ -282,62 +689,92 @@ pub fn note_latex(note: &str, words: &dyn Fn(&str) -> String) -> String {
         // `:=` is a relation, not a separator.
         let defines = ch == ':' && chars.get(i + 1) == Some(&'=');
         if depth == 0 && matches!(ch, ',' | ':' | ';') && !defines {
-            flush(&mut piece, &mut out);
-            out.push(ch);
+            out.extend(piece_prose(&piece));
+            piece.clear();
+            out.push_text(&ch.to_string());
         } else {
             piece.push(ch);
         }
+        i += 1;
     }
-    flush(&mut piece, &mut out);
+    out.extend(piece_prose(&piece));
     out
 }
 
-fn piece_latex(piece: &str, words: &dyn Fn(&str) -> String) -> String {
-    let lead: String = piece.chars().take_while(|c| c.is_whitespace()).collect();
+fn piece_prose(piece: &str) -> Prose {
     // Runs of prose words stay text; each run between them is a formula if it parses (every
     // side of its relations, with no word the reader would take as a product of letters).
-    let mut parts: Vec<String> = Vec::new();
+    let mut parts: Vec<Inline> = Vec::new();
     let mut run: Vec<&str> = Vec::new();
-    let mut prose: Vec<&str> = Vec::new();
-    let flush_run = |run: &mut Vec<&str>, parts: &mut Vec<String>| {
+    let mut words: Vec<&str> = Vec::new();
+    let flush_run = |run: &mut Vec<&str>, parts: &mut Vec<Inline>| {
         if !run.is_empty() {
             let text = run.join(" ");
-            parts.push(match relation_latex(&text) {
-                Some(t) => format!("${t}$"),
-                None => words(&text),
+            parts.push(match relation_box(&text) {
+                Some(b) => Inline::Math(b),
+                None => Inline::Text(text),
             });
             run.clear();
         }
     };
-    let flush_prose = |prose: &mut Vec<&str>, parts: &mut Vec<String>| {
-        if !prose.is_empty() {
-            parts.push(words(&prose.join(" ")));
-            prose.clear();
+    let flush_words = |words: &mut Vec<&str>, parts: &mut Vec<Inline>| {
+        if !words.is_empty() {
+            parts.push(Inline::Text(words.join(" ")));
+            words.clear();
         }
     };
     for tok in piece.split_whitespace() {
         if is_word(tok.trim_matches(|c: char| !c.is_ascii_alphabetic())) && tok.len() > 1 {
             flush_run(&mut run, &mut parts);
-            prose.push(tok);
+            words.push(tok);
         } else {
-            flush_prose(&mut prose, &mut parts);
+            flush_words(&mut words, &mut parts);
             run.push(tok);
         }
     }
     flush_run(&mut run, &mut parts);
-    flush_prose(&mut prose, &mut parts);
-    format!("{lead}{}", parts.join(" "))
+    flush_words(&mut words, &mut parts);
+    let mut out = Prose::text(
+        &piece
+            .chars()
+            .take_while(|c| c.is_whitespace())
+            .collect::<String>(),
+    );
+    for (k, p) in parts.into_iter().enumerate() {
+        if k > 0 {
+            out.push_text(" ");
+        }
+        match p {
+            Inline::Text(t) => out.push_text(&t),
+            Inline::Math(m) => out.push_math(m),
+        };
+    }
+    out
 }
 
-/// `a ↦ b`, `a ≤ b ≤ c`, `a = b`, nested in that order of looseness.
-fn relation_latex(x: &str) -> Option<String> {
-    for (rel, tex) in [("↦", "\\mapsto"), ("≤", "\\le"), (":=", ":="), ("=", "=")] {
+/// `a ↦ b`, `a ≤ b ≤ c` (or `<`, `>`, `≠`), `a = b`, nested in that order of looseness.
+fn relation_box(x: &str) -> Option<MathBox> {
+    for (rel, op) in [
+        ("↦", Op::MapsTo),
+        ("≤", Op::Le),
+        ("≠", Op::Ne),
+        ("<", Op::Lt),
+        (">", Op::Gt),
+        (":=", Op::Defines),
+        ("=", Op::Eq),
+    ] {
         if x.contains(rel) {
-            let parts: Option<Vec<String>> = x.split(rel).map(relation_latex).collect();
-            return parts.map(|p| p.join(&format!(" {tex} ")));
+            let mut items = Vec::new();
+            for (k, part) in x.split(rel).enumerate() {
+                if k > 0 {
+                    items.push(MathBox::Op(op));
+                }
+                items.push(relation_box(part)?);
+            }
+            return Some(MathBox::Row(items));
         }
     }
-    side_latex(x)
+    side_box(x)
 }
 
 /// A run of two or more Latin letters that is no function or Greek name: prose.
@@ -350,7 +787,8 @@ fn is_word(w: &str) -> bool {
 
 /// One side of a relation: an expression, possibly primed (`g′`) or an indefinite integral
 /// `∫ f dt`; `None` when it holds prose or does not parse.
-fn side_latex(x: &str) -> Option<String> {
+fn side_box(x: &str) -> Option<MathBox> {
+    use crate::derivation::parser::parse_expr;
     let x = x
         .trim()
         .replace('′', "'")
@@ -359,36 +797,43 @@ fn side_latex(x: &str) -> Option<String> {
     if x.split(|c: char| !c.is_ascii_alphabetic()).any(is_word) {
         return None;
     }
-    if let Ok(a) = crate::derivation::parser::parse_expr(&x) {
-        return Some(latex(&a));
+    if let Ok(a) = parse_expr(&x) {
+        return Some(typeset_inline(&a));
     }
     if let Some(inner) = x.strip_prefix('∫') {
         let (f, var) = inner.trim().rsplit_once(" d")?;
-        let v = crate::derivation::parser::parse_expr(var).ok()?;
-        return Some(format!("\\int {}\\,d{}", side_latex(f)?, latex(&v)));
+        let v = parse_expr(var).ok()?;
+        return Some(MathBox::Row(vec![
+            MathBox::Integral,
+            side_box(f)?,
+            MathBox::ThinSpace,
+            differential(typeset_inline(&v)),
+        ]));
     }
-    let name = x.trim_end_matches('\'');
-    let primes = &x[name.len()..];
-    crate::derivation::parser::parse_expr(name)
-        .ok()
-        .map(|a| format!("{}{primes}", latex(&a)))
+    let base = x.trim_end_matches('\'');
+    let primes = x.len() - base.len();
+    parse_expr(base).ok().map(|a| MathBox::Primed {
+        base: Box::new(typeset_inline(&a)),
+        primes,
+    })
 }
 
 /// An exact factor F(n) as a mathematician writes it: over one common denominator, the integer
 /// content taken out — `\frac{30 - 15\sqrt{2}}{8\pi}` for (15/4 − 15/8·√2)/π,
-/// `\frac{1}{4\pi\left(1 - \ln 2\right)}` for 1/(π·(4 − 4·ln 2)).
+/// `\frac{1}{4\pi\,(1 - \ln 2)}` for 1/(π·(4 − 4·ln 2)).
 ///
 /// ```
 /// use brdfnorm::lobe::{Lobe, closed};
-/// use brdfnorm::report::typeset::factor_latex;
+/// use brdfnorm::report::math_box::latex;
+/// use brdfnorm::report::typeset::factor_box;
 /// use rug::Rational;
-/// let f = |l, n| factor_latex(&closed::energy::<Rational>(l, n).unwrap().factor());
+/// let f = |l, n| latex(&factor_box(&closed::energy::<Rational>(l, n).unwrap().factor()));
 /// assert_eq!(f(Lobe::BlinnPhongBrdf, 1), "\\frac{30 - 15\\sqrt{2}}{8\\pi}");
-/// assert_eq!(f(Lobe::BlinnPhongBrdf, -2), "\\frac{1}{4\\pi\\left(1 - \\ln 2\\right)}");
+/// assert_eq!(f(Lobe::BlinnPhongBrdf, -2), "\\frac{1}{4\\pi\\,(1 - \\ln 2)}");
 /// assert_eq!(f(Lobe::Phong, 1), "\\frac{1}{\\pi}");
 /// assert_eq!(f(Lobe::Phong, 2), "\\frac{3}{2\\pi}");
 /// ```
-pub fn factor_latex(f: &crate::lobe::Factor<rug::Rational>) -> String {
+pub fn factor_box(f: &crate::lobe::Factor<rug::Rational>) -> MathBox {
     use crate::lobe::Factor;
     use rug::{Integer, Rational};
     // Integers c₁…c_k and d with (c₁, …, c_k)/d the given rationals, d > 0 the least.
@@ -402,44 +847,57 @@ pub fn factor_latex(f: &crate::lobe::Factor<rug::Rational>) -> String {
             .collect();
         (cs, d)
     };
-    // A sum c₀ + c₁·u₁ + … with unit strings u (1, √2, ln 2, √2 ln 2).
-    let sum = |cs: &[Integer], units: &[&str]| -> String {
-        let mut s = String::new();
+    let sqrt2 = || MathBox::Sqrt(Box::new(MathBox::Num("2".into())));
+    let ln2 = || MathBox::Apply {
+        func: "ln",
+        power: None,
+        arg: Box::new(MathBox::Num("2".into())),
+    };
+    // A sum c₀ + c₁·u₁ + … with units u (1, √2, ln 2, √2 ln 2).
+    let sum = |cs: &[Integer], units: &[Vec<MathBox>]| -> MathBox {
+        let mut items = Vec::new();
         for (c, u) in cs.iter().zip(units) {
             if *c == 0 {
                 continue;
             }
             let neg = *c < 0;
             let a = Integer::from(c.abs_ref());
-            let coef = if a == 1 && !u.is_empty() {
-                String::new()
-            } else {
-                a.to_string()
-            };
-            let term = format!("{coef}{u}");
-            if s.is_empty() {
-                s = if neg { format!("-{term}") } else { term };
-            } else {
-                s.push_str(if neg { " - " } else { " + " });
-                s.push_str(&term);
+            match (items.is_empty(), neg) {
+                (true, false) => {}
+                (true, true) => items.push(MathBox::Op(Op::Neg)),
+                (false, false) => items.push(MathBox::Op(Op::Plus)),
+                (false, true) => items.push(MathBox::Op(Op::Minus)),
             }
+            if a != 1 || u.is_empty() {
+                items.push(MathBox::Num(a.to_string()));
+            }
+            items.extend(u.iter().cloned());
         }
-        if s.is_empty() { "0".into() } else { s }
+        if items.is_empty() {
+            MathBox::Num("0".into())
+        } else {
+            MathBox::row(items)
+        }
     };
+    let pi = || ident("\\pi", "π");
     match f {
         Factor::Algebraic { times_pi } => {
             let (cs, d) = common(&[times_pi.a(), times_pi.b()]);
-            let num = sum(&cs, &["", "\\sqrt{2}"]);
+            let num = sum(&cs, &[vec![], vec![sqrt2()]]);
             let den = if d == 1 {
-                "\\pi".to_string()
+                pi()
             } else {
-                format!("{d}\\pi")
+                MathBox::Row(vec![MathBox::Num(d.to_string()), pi()])
             };
-            format!("\\frac{{{num}}}{{{den}}}")
+            MathBox::Frac {
+                num: Box::new(num),
+                den: Box::new(den),
+                small: false,
+            }
         }
         Factor::Reciprocal { energy_over_pi: e } => {
-            let (alg, ln2) = (e.alg(), e.ln2_part());
-            let (mut cs, d) = common(&[alg.a(), alg.b(), ln2.a(), ln2.b()]);
+            let (alg, ln2p) = (e.alg(), e.ln2_part());
+            let (mut cs, d) = common(&[alg.a(), alg.b(), ln2p.a(), ln2p.b()]);
             // The integer content of the energy goes in front of π.
             let g = cs.iter().fold(Integer::new(), |acc, c| acc.gcd(c));
             if g > 1 {
@@ -447,9 +905,22 @@ pub fn factor_latex(f: &crate::lobe::Factor<rug::Rational>) -> String {
                     *c /= &g;
                 }
             }
-            let inner = sum(&cs, &["", "\\sqrt{2}", "\\ln 2", "\\sqrt{2}\\ln 2"]);
-            let front = if g > 1 { g.to_string() } else { String::new() };
-            format!("\\frac{{{d}}}{{{front}\\pi\\left({inner}\\right)}}")
+            let inner = sum(
+                &cs,
+                &[vec![], vec![sqrt2()], vec![ln2()], vec![sqrt2(), ln2()]],
+            );
+            let mut den = Vec::new();
+            if g > 1 {
+                den.push(MathBox::Num(g.to_string()));
+            }
+            den.push(pi());
+            den.push(MathBox::ThinSpace);
+            den.push(fence(Delim::Paren, inner));
+            MathBox::Frac {
+                num: Box::new(MathBox::Num(d.to_string())),
+                den: Box::new(MathBox::Row(den)),
+                small: false,
+            }
         }
     }
 }
