@@ -256,23 +256,32 @@ fn derive_formats() {
     let o = brdfnorm(&["derive", "phong-brdf", "--format", "markdown"]);
     let md = stdout(&o);
     assert!(md.starts_with("# Derivation: `phong-brdf`"));
-    assert!(md.contains("$$F(n) = \\frac{n + 2}{2\\pi}$$"), "{md}");
+    // One aligned display whose last row is the result, stated once.
+    assert!(md.contains("$$\n\\begin{aligned}\n"), "{md}");
+    assert!(
+        md.contains("F &= \\frac{n + 2}{2\\pi} && \\quad F = 1/E"),
+        "{md}"
+    );
+    assert_eq!(md.matches("\\frac{n + 2}{2\\pi}").count(), 1, "{md}");
     let o = brdfnorm(&["derive", "blinn-phong-brdf", "--format", "latex"]);
     let tex = stdout(&o);
     assert!(
         tex.starts_with("\\documentclass{article}") && tex.trim_end().ends_with("\\end{document}")
     );
     assert!(tex.contains("\\begin{align*}"));
-    // The two defects of the old transliteration: the azimuth rule (step 3) and the half-angle
-    // formula (step 4), which read √2·((1+cos θ)/2).
+    // The two defects of the old transliteration: the azimuth integral (step 3) and the
+    // half-angle formula (step 4), which read √2·((1+cos θ)/2); both are typeset from boxes.
     assert!(
-        tex.contains("integrand of $\\theta$ only: $\\int_0^{2\\pi} d\\varphi = 2\\pi$"),
+        tex.contains("$\\int_{0}^{2\\pi}d\\varphi = 2\\pi$"),
         "{tex}"
     );
     assert!(
-        tex.contains("$\\cos\\tfrac{\\theta}{2} = \\sqrt{\\tfrac{1 + \\cos\\theta}{2}}$"),
+        tex.contains("$\\cos(\\theta/2) = \\sqrt{(1 + \\cos\\theta)/2}$"),
         "{tex}"
     );
+    // The rule stands in a right-hand column (a tag), the certificate once.
+    assert!(tex.contains("\\tag*{by parts}"), "{tex}");
+    assert_eq!(tex.matches("symbolic kernel").count(), 1, "{tex}");
     assert!(!tex.contains("\\hat{}") && !tex.contains("$$"), "{tex}");
     for bad in [
         &["derive", "phong", "--format", "pdf"][..],

@@ -176,21 +176,23 @@ fn assert_rejected_at(d: &Derivation, step: usize, witness_n: &str, lhs: &str, r
         (w.n.as_str(), w.lhs.as_str(), w.rhs.as_str()),
         (witness_n, lhs, rhs)
     );
-    // Every rendering names the false step with its witness.
-    let md = brdfnorm::report::derive_markdown(&r, (-6, 24), None);
-    let row = md
-        .lines()
-        .find(|l| l.starts_with(&format!("| {step} |")))
-        .unwrap();
+    // Every rendering marks the false step in the display with its witness, and says what the
+    // two sides are.
     let n = witness_n.replace('−', "-");
+    let md = brdfnorm::report::derive_markdown(&r, (-6, 24), None);
     assert!(
-        row.contains(&format!("✗ false: at $n = {n}$ the left side is {lhs}")),
-        "{row}"
+        md.contains(&format!("\\times\\text{{ false at }}n = {n}")),
+        "{md}"
+    );
+    assert!(
+        md.contains(&format!("Step {step}, marked $\\times$ ("))
+            && md.contains(&format!("at $n = {n}$ the left side is {lhs}")),
+        "{md}"
     );
     let tex = brdfnorm::report::derive_latex(&r, (-6, 24), None);
     assert!(
-        tex.contains(&format!("({step})"))
-            && tex.contains(&format!("$\\times$ false: at $n = {n}$")),
+        tex.contains(&format!("\\tag*{{$\\times$ false at $n = {n}$}}"))
+            && tex.contains(&format!("at $n = {n}$ the left side is")),
         "{tex}"
     );
 }

@@ -47,25 +47,20 @@ fn derive_latex_checks_back_for_every_lobe() {
 }
 
 #[test]
-fn the_sites_derivation_formulas_check_back() {
+fn the_sites_derivation_displays_check_back() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/site/lobes");
     for lobe in LOBES {
         let page = std::fs::read_to_string(dir.join(format!("{lobe}.md"))).unwrap();
-        // Rows of the derivation table: | k | $formula$ | rule | verdict |
-        let formulas: Vec<&str> = page
-            .lines()
-            .filter_map(|l| {
-                let rest = l.strip_prefix("| ")?;
-                let (num, rest) = rest.split_once(" | $")?;
-                num.parse::<u32>().ok()?;
-                Some(rest.split_once("$ |")?.0)
-            })
-            .collect();
-        assert!(formulas.len() >= 5, "{lobe}: {} formulas", formulas.len());
-        let md: String = std::iter::once("<!-- n: real -->\n".to_string())
-            .chain(formulas.iter().map(|f| format!("$$\n{f}\n$$\n")))
-            .collect();
+        // The derivation: one aligned display, its rules in the column after `&&`.
+        let start = page
+            .find("$$\n\\begin{aligned}")
+            .expect("an aligned display");
+        let end = start + 2 + page[start + 2..].find("$$").unwrap() + 2;
+        let display = &page[start..end];
+        assert!(display.matches("&=").count() >= 5, "{lobe}: {display}");
+        let md = format!("<!-- n: real -->\n{display}\n");
         let (code, out) = check(&scratch(&format!("{lobe}.md"), &md));
         assert_eq!(code, 0, "{lobe}:\n{md}\n{out}");
+        assert!(out.contains("steps hold"), "{lobe}:\n{out}");
     }
 }
