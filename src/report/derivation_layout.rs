@@ -346,10 +346,11 @@ pub fn latex(l: &Layout) -> String {
         });
     }
     s.push_str("\\end{align*}\n");
+    // Each its own paragraph: the rules' details, then what was verified.
     for p in [&l.details, &l.certificate] {
         if !p.is_empty() {
             s.push_str(&p.latex());
-            s.push('\n');
+            s.push_str("\n\n");
         }
     }
     s
