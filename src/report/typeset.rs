@@ -353,8 +353,9 @@ fn product_of(fs: Vec<Ast>) -> Ast {
     it.fold(first, |acc, f| Ast::Mul(Box::new(acc), Box::new(f)))
 }
 
-/// The tree as it is presented: every product's factors in the order of [`rank`] (a stable
-/// sort, so factors of one rank keep their order), and a numeric fraction followed by single
+/// The tree as it is presented: every product's factors in a mathematician's order — numbers,
+/// π, sums, single variables, the rest; a stable sort, so factors of one rank keep their order —
+/// and a numeric fraction followed by single
 /// symbols taking them into its numerator — `4/(n+2)·P·t` is presented as `(4t)/(n+2)·P`.
 /// Only commutativity and associativity of the product are used, so the presented tree equals
 /// the given one for every n (`tests/typeset_round_trip.rs` has the kernel check that).
