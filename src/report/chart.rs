@@ -6,20 +6,112 @@ use plotters::prelude::*;
 use crate::numeric::quadrature::Claim;
 use crate::study::speed_accuracy::{Method, Point};
 
+/// Okabe and Ito's palette, told apart with every common colour-vision deficiency (its yellow,
+/// unreadable on white, replaced by a grey), then four darker companions for the methods beyond
+/// eight.
 const PALETTE: [RGBColor; 12] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
+    RGBColor(0, 114, 178),
+    RGBColor(230, 159, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(213, 94, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(204, 121, 167),
     RGBColor(0, 0, 0),
-    RGBColor(128, 0, 64),
+    RGBColor(110, 110, 110),
+    RGBColor(0, 73, 115),
+    RGBColor(150, 100, 0),
+    RGBColor(0, 100, 73),
+    RGBColor(140, 60, 0),
 ];
+
+/// Charts are drawn at `SCALE` times their display size and their SVG coordinates divided by it
+/// ([`descale`]): plotters' backends place everything on whole pixels, which turns a smooth curve
+/// into a staircase; at ¼ pixel the curves are smooth.
+const SCALE: u32 = 4;
+
+/// A display size in drawing units.
+fn s(v: u32) -> u32 {
+    v * SCALE
+}
+
+fn si(v: i32) -> i32 {
+    v * SCALE as i32
+}
+
+/// The SVG's geometry in display units: every number of a coordinate, size or stroke attribute
+/// (and the root's size and viewBox) divided by [`SCALE`], to at most two decimals; a rotation's
+/// angle stays (`x1="5"` becomes `x1="1.25"` at a scale of 4).
+fn descale(svg: &str) -> String {
+    const GEOMETRY: [&str; 14] = [
+        "x",
+        "y",
+        "x1",
+        "y1",
+        "x2",
+        "y2",
+        "cx",
+        "cy",
+        "r",
+        "width",
+        "height",
+        "points",
+        "stroke-width",
+        "font-size",
+    ];
+    let scale_numbers = |v: &str, skip_first: bool| -> String {
+        let mut out = String::new();
+        let mut num = String::new();
+        let mut seen = 0;
+        let flush = |num: &mut String, out: &mut String, seen: &mut usize| {
+            if num.is_empty() {
+                return;
+            }
+            *seen += 1;
+            match num.parse::<f64>() {
+                Ok(x) if !(skip_first && *seen == 1) => {
+                    let t = format!("{:.2}", x / f64::from(SCALE));
+                    let t = t.trim_end_matches('0').trim_end_matches('.');
+                    out.push_str(if t == "-0" { "0" } else { t });
+                }
+                _ => out.push_str(num),
+            }
+            num.clear();
+        };
+        for c in v.chars() {
+            if c.is_ascii_digit() || c == '.' || (c == '-' && num.is_empty()) {
+                num.push(c);
+            } else {
+                flush(&mut num, &mut out, &mut seen);
+                out.push(c);
+            }
+        }
+        flush(&mut num, &mut out, &mut seen);
+        out
+    };
+    let mut out = String::with_capacity(svg.len());
+    let mut rest = svg;
+    while let Some(k) = rest.find("=\"") {
+        let (head, tail) = rest.split_at(k);
+        let name_start = head.rfind(|c: char| c.is_whitespace()).map_or(0, |i| i + 1);
+        let name = &head[name_start..];
+        let Some(end) = tail[2..].find('"') else {
+            break;
+        };
+        let value = &tail[2..2 + end];
+        out.push_str(head);
+        out.push_str("=\"");
+        out.push_str(&match name {
+            n if GEOMETRY.contains(&n) || n == "viewBox" => scale_numbers(value, false),
+            // rotate(angle, x, y): the angle stays.
+            "transform" => scale_numbers(value, true),
+            _ => value.to_string(),
+        });
+        out.push('"');
+        rest = &tail[2 + end + 1..];
+    }
+    out.push_str(rest);
+    out
+}
 
 fn color(m: Method) -> RGBColor {
     PALETTE[Method::ALL.iter().position(|&x| x == m).unwrap_or(0) % PALETTE.len()]
@@ -81,9 +173,12 @@ where
     labels
         .position(pos)
         .background_style(WHITE.mix(0.85))
-        .border_style(BLACK);
+        .border_style(BLACK.stroke_width(s(1)))
+        // The sample line's area, at the drawing scale, so the label does not overlap it.
+        .legend_area_size(s(26))
+        .label_font(("sans-serif", s(13)));
     if let Some(size) = font {
-        labels.label_font(("sans-serif", size));
+        labels.label_font(("sans-serif", s(size)));
     }
     labels.draw().map_err(err)
 }
@@ -101,15 +196,17 @@ where
     Y: Ranged<ValueType = f64>,
 {
     chart
-        .draw_series(LineSeries::new(series.clone(), c.stroke_width(2)))
+        .draw_series(LineSeries::new(series.clone(), c.stroke_width(s(2))))
         .map_err(err)?
         .label(label)
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+        .legend(move |(x, y)| {
+            PathElement::new(vec![(x, y), (x + si(18), y)], c.stroke_width(s(2)))
+        });
     chart
         .draw_series(
             series
                 .into_iter()
-                .map(|(x, y)| Circle::new((x, y), 3, c.filled())),
+                .map(|(x, y)| Circle::new((x, y), s(3), c.filled())),
         )
         .map_err(err)?;
     Ok(())
@@ -125,7 +222,7 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
     ensure_font();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (s(900), s(560))).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let tmin = points
             .iter()
@@ -142,10 +239,10 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
         // with no correct digit sits on the floor at ½.
         let dmax = points.iter().map(|p| p.correct_digits).fold(1.0, f64::max) * 1.5;
         let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
+            .caption(title, ("sans-serif", s(20)))
+            .margin(s(12))
+            .x_label_area_size(s(40))
+            .y_label_area_size(s(50))
             // Three empty decades on the left hold the legend clear of the fastest points.
             .build_cartesian_2d(
                 (tmin / 1000.0..tmax * 2.0).log_scale(),
@@ -154,6 +251,12 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
             .map_err(err)?;
         chart
             .configure_mesh()
+            .label_style(("sans-serif", s(13)))
+            .axis_desc_style(("sans-serif", s(14)))
+            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
+            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
+            .axis_style(BLACK.stroke_width(s(1)))
+            .set_all_tick_mark_size(s(5))
             .x_desc("time (seconds, log scale; best of repeats, nodes included)")
             .x_label_formatter(&|x| format!("{x:.0e}"))
             .y_desc("correct significant digits (log scale)")
@@ -191,7 +294,7 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
         legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         root.present().map_err(err)?;
     }
-    Ok(svg)
+    Ok(descale(&svg))
 }
 
 /// Correct digits against n for each f64 method (the rules a renderer would use, and Monte Carlo)
@@ -202,7 +305,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
     ensure_font();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (s(900), s(560))).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let ns: Vec<i64> = {
             let mut v: Vec<i64> = points.iter().map(|p| p.n).collect();
@@ -213,14 +316,20 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
         let nmax = (*ns.last().unwrap_or(&1)).max(1) as f64;
         let dmax = 17.5;
         let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
+            .caption(title, ("sans-serif", s(20)))
+            .margin(s(12))
+            .x_label_area_size(s(40))
+            .y_label_area_size(s(50))
             .build_cartesian_2d((0.5..nmax * 2.0).log_scale(), 0.0..dmax)
             .map_err(err)?;
         chart
             .configure_mesh()
+            .label_style(("sans-serif", s(13)))
+            .axis_desc_style(("sans-serif", s(14)))
+            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
+            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
+            .axis_style(BLACK.stroke_width(s(1)))
+            .set_all_tick_mark_size(s(5))
             .x_label_formatter(&|x| format!("{x:.0}"))
             .x_desc("n (log scale; n = 0 drawn at 0.5)")
             .y_desc("correct digits within the budget")
@@ -247,7 +356,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
         legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         root.present().map_err(err)?;
     }
-    Ok(svg)
+    Ok(descale(&svg))
 }
 
 /// What a reader asks of an error estimate: actual minus claimed correct digits, per method, for
@@ -274,7 +383,7 @@ pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
     let mut svg = String::new();
     {
         let height = 120 + 34 * rows.len() as u32;
-        let root = SVGBackend::with_string(&mut svg, (760, height)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (s(760), s(height))).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let n = rows.len() as f64;
         let names: Vec<String> = rows
@@ -282,14 +391,20 @@ pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
             .map(|(m, c, _)| format!("{} ({})", m.name(), c.name()))
             .collect();
         let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(230)
+            .caption(title, ("sans-serif", s(20)))
+            .margin(s(12))
+            .x_label_area_size(s(40))
+            .y_label_area_size(s(230))
             .build_cartesian_2d(lo..hi, -0.5..n - 0.5)
             .map_err(err)?;
         chart
             .configure_mesh()
+            .label_style(("sans-serif", s(13)))
+            .axis_desc_style(("sans-serif", s(14)))
+            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
+            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
+            .axis_style(BLACK.stroke_width(s(1)))
+            .set_all_tick_mark_size(s(5))
             .x_desc("actual − claimed correct digits (≥ 0: the claim was honest)")
             .y_labels(rows.len().max(1))
             .y_label_formatter(&|y| {
@@ -306,7 +421,7 @@ pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
         chart
             .draw_series(LineSeries::new(
                 vec![(0.0, -0.5), (0.0, n - 0.5)],
-                BLACK.stroke_width(2),
+                BLACK.stroke_width(s(2)),
             ))
             .map_err(err)?;
         for (k, (m, _, d)) in rows.iter().enumerate() {
@@ -314,13 +429,13 @@ pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
             chart
                 .draw_series(
                     d.iter()
-                        .map(|&x| Circle::new((x, k as f64), 4, c.mix(0.75).filled())),
+                        .map(|&x| Circle::new((x, k as f64), s(4), c.mix(0.75).filled())),
                 )
                 .map_err(err)?;
         }
         root.present().map_err(err)?;
     }
-    Ok(svg)
+    Ok(descale(&svg))
 }
 
 /// The stability map of one lobe: error in ulps (log scale) against n, every form in f32 (lighter)
@@ -334,12 +449,12 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
     const TOP: f64 = 1e20;
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1200, 620)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (s(1200), s(620))).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let root = root
             .titled(
                 &format!("{lobe}: error of each way of computing F(n), ulps of the format"),
-                ("sans-serif", 20),
+                ("sans-serif", s(20)),
             )
             .map_err(err)?;
         let (left, right) = root.split_horizontally(480);
@@ -381,24 +496,36 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
                 .collect()
         };
         let mut lc = ChartBuilder::on(&left)
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
+            .margin(s(10))
+            .x_label_area_size(s(40))
+            .y_label_area_size(s(60))
             .build_cartesian_2d(-6.0..10.0, (0.1..TOP).log_scale())
             .map_err(err)?;
         lc.configure_mesh()
+            .label_style(("sans-serif", s(13)))
+            .axis_desc_style(("sans-serif", s(14)))
+            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
+            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
+            .axis_style(BLACK.stroke_width(s(1)))
+            .set_all_tick_mark_size(s(5))
             .x_desc("n (linear)")
             .y_desc("error (ulps, log scale)")
             .y_label_formatter(&|y| format!("{y:.0e}"))
             .draw()
             .map_err(err)?;
         let mut rc = ChartBuilder::on(&right)
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
+            .margin(s(10))
+            .x_label_area_size(s(40))
+            .y_label_area_size(s(60))
             .build_cartesian_2d((10.0..1e7).log_scale(), (0.1..TOP).log_scale())
             .map_err(err)?;
         rc.configure_mesh()
+            .label_style(("sans-serif", s(13)))
+            .axis_desc_style(("sans-serif", s(14)))
+            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
+            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
+            .axis_style(BLACK.stroke_width(s(1)))
+            .set_all_tick_mark_size(s(5))
             .x_desc("n (log scale)")
             .x_label_formatter(&|x| format!("{x:.0e}"))
             .y_label_formatter(&|y| format!("{y:.0e}"))
@@ -408,18 +535,20 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
         for &src in &sources {
             let c = colour(src);
             let l = series(src, -6.0, 10.0);
-            lc.draw_series(LineSeries::new(l, c.stroke_width(2)))
+            lc.draw_series(LineSeries::new(l, c.stroke_width(s(2))))
                 .map_err(err)?;
             let r = series(src, 10.0, 1e7);
-            rc.draw_series(LineSeries::new(r.clone(), c.stroke_width(2)))
+            rc.draw_series(LineSeries::new(r.clone(), c.stroke_width(s(2))))
                 .map_err(err)?
                 .label(src.label())
                 .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                    PathElement::new(vec![(x, y), (x + si(18), y)], c.stroke_width(s(2)))
                 });
             if matches!(src, Source::Method(_)) {
                 for (chart_pts, is_left) in [(l_pts(&src), true), (r, false)] {
-                    let marks = chart_pts.into_iter().map(|p| Circle::new(p, 3, c.filled()));
+                    let marks = chart_pts
+                        .into_iter()
+                        .map(|p| Circle::new(p, s(3), c.filled()));
                     if is_left {
                         lc.draw_series(marks).map_err(err)?;
                     } else {
@@ -431,7 +560,7 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
         legend_sized(&mut rc, SeriesLabelPosition::UpperRight, Some(11))?;
         root.present().map_err(err)?;
     }
-    Ok(svg)
+    Ok(descale(&svg))
 }
 
 /// Normalized albedo F(n)·E(α) = E(α)/E(0) against the light angle, one curve per n (SVG).
@@ -439,11 +568,12 @@ pub fn albedo(lobe: crate::lobe::Lobe, curves: &[crate::albedo::Curve]) -> Chart
     ensure_font();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, ALBEDO_SIZE).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (s(ALBEDO_SIZE.0), s(ALBEDO_SIZE.1)))
+            .into_drawing_area();
         draw_albedo(&root, lobe, curves)?;
         root.present().map_err(err)?;
     }
-    Ok(svg)
+    Ok(descale(&svg))
 }
 
 /// [`albedo`] as a PNG image of the same size, for documents that cannot include SVG (pdflatex's
@@ -455,10 +585,14 @@ pub fn albedo_png(
     lobe: crate::lobe::Lobe,
     curves: &[crate::albedo::Curve],
 ) -> Result<Vec<u8>, ChartError> {
-    png(ALBEDO_SIZE, &|root| draw_albedo(root, lobe, curves))
+    png(ALBEDO_PNG_SIZE, &|root| draw_albedo(root, lobe, curves))
 }
 
 const ALBEDO_SIZE: (u32, u32) = (900, 560);
+
+/// The PNG's display size, smaller than the SVG's: included at 0.9 of the LaTeX document's text
+/// width (about 435 pt), its 13-pixel labels print at 13/640·435 ≈ 8.8 pt.
+const ALBEDO_PNG_SIZE: (u32, u32) = (640, 420);
 
 /// Draws with the bitmap backend at `size` and encodes the pixels as PNG.
 /// Draws a chart on a bitmap area.
@@ -467,7 +601,8 @@ type BitmapDraw<'a> =
 
 fn png(size: (u32, u32), draw: &BitmapDraw<'_>) -> Result<Vec<u8>, ChartError> {
     ensure_font();
-    let (w, h) = size;
+    // Drawn at the charts' scale, so the image holds SCALE pixels per display pixel.
+    let (w, h) = (s(size.0), s(size.1));
     let mut buf = vec![0u8; w as usize * h as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
@@ -498,15 +633,21 @@ where
     let mut chart = ChartBuilder::on(root)
         .caption(
             format!("{lobe}: normalized albedo F(n)·E(α) against the light angle"),
-            ("sans-serif", 20),
+            ("sans-serif", s(20)),
         )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
+        .margin(s(12))
+        .x_label_area_size(s(40))
+        .y_label_area_size(s(50))
         .build_cartesian_2d(0.0..90.0, 0.0..ymax)
         .map_err(err)?;
     chart
         .configure_mesh()
+        .label_style(("sans-serif", s(13)))
+        .axis_desc_style(("sans-serif", s(14)))
+        .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
+        .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
+        .axis_style(BLACK.stroke_width(s(1)))
+        .set_all_tick_mark_size(s(5))
         .x_desc("light angle α from the normal (degrees)")
         .y_desc("F(n)·E(α) = E(α)/E(0)")
         .draw()
@@ -514,10 +655,26 @@ where
     for (i, (n, pts)) in curves.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
         chart
-            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(s(2))))
             .map_err(err)?
             .label(format!("n = {n}"))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + si(18), y)], c.stroke_width(s(2)))
+            });
     }
     legend(&mut chart, SeriesLabelPosition::LowerLeft)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn descale_divides_geometry_and_keeps_the_rest() {
+        let svg = r#"<svg width="3600" height="2240" viewBox="0 0 3600 2240"><line opacity="0.1" x1="5" y1="-6" stroke-width="4"/><text x="10" font-size="64.6" transform="rotate(270, 40, 80)">a="b"</text></svg>"#;
+        assert_eq!(
+            descale(svg),
+            r#"<svg width="900" height="560" viewBox="0 0 900 560"><line opacity="0.1" x1="1.25" y1="-1.5" stroke-width="1"/><text x="2.5" font-size="16.15" transform="rotate(270, 10, 20)">a="b"</text></svg>"#
+        );
+    }
 }
