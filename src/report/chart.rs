@@ -1,6 +1,7 @@
 //! Charts (plotters): SVG for the site — text as SVG text, so no fonts are needed and the files
 //! are small — and PNG for the LaTeX document, which pdflatex cannot include as SVG.
 
+use plotters::chart::MeshStyle;
 use plotters::prelude::*;
 
 use crate::numeric::quadrature::Claim;
@@ -183,6 +184,24 @@ where
     labels.draw().map_err(err)
 }
 
+/// The mesh in the house style, at the drawing scale: 13-pixel labels, 14-pixel axis
+/// descriptions, faint grid lines one pixel wide.
+fn mesh_style<'m, 'a, 'b, X, Y, DB>(
+    m: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged,
+    Y: Ranged,
+    DB: DrawingBackend,
+{
+    m.label_style(("sans-serif", s(13)))
+        .axis_desc_style(("sans-serif", s(14)))
+        .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
+        .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
+        .axis_style(BLACK.stroke_width(s(1)))
+        .set_all_tick_mark_size(s(5))
+}
+
 /// A labelled curve with its points marked, in colour `c`.
 fn line_with_points<'a, DB, X, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
@@ -216,14 +235,37 @@ fn err<E: std::fmt::Display>(e: E) -> ChartError {
     ChartError(e.to_string())
 }
 
-/// Correct digits against time (log scale), one curve per method (and digit target), for one
-/// lobe and n: the Pareto front of every way of getting the number.
+/// A point marker of one of three shapes (the digit targets of one method: circle, triangle,
+/// cross), so that series of one colour stay apart in print and for every reader.
+fn mark<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    kind: usize,
+    at: (i32, i32),
+    c: RGBColor,
+) -> Result<(), ChartError>
+where
+    DB::ErrorType: 'static,
+{
+    match kind {
+        0 => area.draw(&Circle::new(at, s(3), c.filled())),
+        1 => area.draw(&TriangleMarker::new(at, s(4), c.filled())),
+        _ => area.draw(&Cross::new(at, s(4), c.stroke_width(s(2)))),
+    }
+    .map_err(err)
+}
+
+/// Correct digits against time (log scale), one curve per method and digit target, for one lobe
+/// and n: the Pareto front of every way of getting the number. A method's digit targets share its
+/// colour and differ in line (solid, dashed, dotted) and marker (circle, triangle, cross); the
+/// legend stands beside the plot, so no data hides under it, and the axes are fitted to the data.
 pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
     ensure_font();
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (s(900), s(560))).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
+        let root = root.titled(title, ("sans-serif", s(20))).map_err(err)?;
+        let (plot, key) = root.split_horizontally(s(680));
         let tmin = points
             .iter()
             .map(|p| p.seconds)
@@ -238,25 +280,16 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
         // Digits on a log scale too: f64 rules (≤ 17) and 10³-digit rules on one chart; a point
         // with no correct digit sits on the floor at ½.
         let dmax = points.iter().map(|p| p.correct_digits).fold(1.0, f64::max) * 1.5;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", s(20)))
+        let mut chart = ChartBuilder::on(&plot)
             .margin(s(12))
             .x_label_area_size(s(40))
             .y_label_area_size(s(50))
-            // Three empty decades on the left hold the legend clear of the fastest points.
             .build_cartesian_2d(
-                (tmin / 1000.0..tmax * 2.0).log_scale(),
+                (tmin / 1.5..tmax * 1.5).log_scale(),
                 (0.5..dmax).log_scale(),
             )
             .map_err(err)?;
-        chart
-            .configure_mesh()
-            .label_style(("sans-serif", s(13)))
-            .axis_desc_style(("sans-serif", s(14)))
-            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
-            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
-            .axis_style(BLACK.stroke_width(s(1)))
-            .set_all_tick_mark_size(s(5))
+        mesh_style(&mut chart.configure_mesh())
             .x_desc("time (seconds, log scale; best of repeats, nodes included)")
             .x_label_formatter(&|x| format!("{x:.0e}"))
             .y_desc("correct significant digits (log scale)")
@@ -268,6 +301,7 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
         keys.dedup();
         keys.sort_by_key(|k| (Method::ALL.iter().position(|&m| m == k.0), k.1));
         keys.dedup();
+        let mut entries = Vec::new();
         for (m, d) in keys {
             let mut series: Vec<(f64, f64)> = points
                 .iter()
@@ -275,7 +309,6 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
                 .map(|p| (p.seconds.max(tmin), p.correct_digits.max(0.5)))
                 .collect();
             series.sort_by(|a, b| a.0.total_cmp(&b.0));
-            // Each further digit target of a method in a lighter shade of its colour.
             let mut targets: Vec<Option<u64>> = points
                 .iter()
                 .filter(|p| p.method == m)
@@ -283,15 +316,43 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
                 .collect();
             targets.sort();
             targets.dedup();
-            let shade = targets.iter().position(|&t| t == d).unwrap_or(0);
-            let c = (0..shade).fold(color(m), |c, _| lighter(c));
+            let kind = targets.iter().position(|&t| t == d).unwrap_or(0);
+            let c = color(m);
+            let style = c.stroke_width(s(2));
+            match kind {
+                0 => chart.draw_series(LineSeries::new(series.clone(), style)),
+                1 => chart.draw_series(DashedLineSeries::new(series.clone(), s(8), s(5), style)),
+                _ => chart.draw_series(DashedLineSeries::new(series.clone(), s(2), s(4), style)),
+            }
+            .map_err(err)?;
+            let pts = series.iter().copied();
+            match kind {
+                0 => chart.draw_series(pts.map(|p| Circle::new(p, s(3), c.filled()))),
+                1 => chart.draw_series(pts.map(|p| TriangleMarker::new(p, s(4), c.filled()))),
+                _ => chart.draw_series(pts.map(|p| Cross::new(p, s(4), c.stroke_width(s(2))))),
+            }
+            .map_err(err)?;
             let label = match d {
                 Some(d) => format!("{} @{d}", m.name()),
                 None => m.name().to_string(),
             };
-            line_with_points(&mut chart, series, c, label)?;
+            entries.push((label, c, kind));
         }
-        legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        // The legend, beside the plot: a sample of each line with its marker, then its name.
+        let row = s(19).min((s(500) / entries.len().max(1) as u32).max(s(14)));
+        for (k, (label, c, kind)) in entries.iter().enumerate() {
+            let y = (s(50) + row * k as u32) as i32;
+            let style = c.stroke_width(s(2));
+            key.draw(&PathElement::new(vec![(si(6), y), (si(34), y)], style))
+                .map_err(err)?;
+            mark(&key, *kind, (si(20), y), *c)?;
+            key.draw(&Text::new(
+                label.clone(),
+                (si(42), y - si(7)),
+                ("sans-serif", s(12)).into_font(),
+            ))
+            .map_err(err)?;
+        }
         root.present().map_err(err)?;
     }
     Ok(descale(&svg))
@@ -322,14 +383,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
             .y_label_area_size(s(50))
             .build_cartesian_2d((0.5..nmax * 2.0).log_scale(), 0.0..dmax)
             .map_err(err)?;
-        chart
-            .configure_mesh()
-            .label_style(("sans-serif", s(13)))
-            .axis_desc_style(("sans-serif", s(14)))
-            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
-            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
-            .axis_style(BLACK.stroke_width(s(1)))
-            .set_all_tick_mark_size(s(5))
+        mesh_style(&mut chart.configure_mesh())
             .x_label_formatter(&|x| format!("{x:.0}"))
             .x_desc("n (log scale; n = 0 drawn at 0.5)")
             .y_desc("correct digits within the budget")
@@ -397,14 +451,7 @@ pub fn claimed_vs_actual(points: &[Point], title: &str) -> Chart {
             .y_label_area_size(s(230))
             .build_cartesian_2d(lo..hi, -0.5..n - 0.5)
             .map_err(err)?;
-        chart
-            .configure_mesh()
-            .label_style(("sans-serif", s(13)))
-            .axis_desc_style(("sans-serif", s(14)))
-            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
-            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
-            .axis_style(BLACK.stroke_width(s(1)))
-            .set_all_tick_mark_size(s(5))
+        mesh_style(&mut chart.configure_mesh())
             .x_desc("actual − claimed correct digits (≥ 0: the claim was honest)")
             .y_labels(rows.len().max(1))
             .y_label_formatter(&|y| {
@@ -457,7 +504,7 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
                 ("sans-serif", s(20)),
             )
             .map_err(err)?;
-        let (left, right) = root.split_horizontally(480);
+        let (left, right) = root.split_horizontally(s(480));
         let mut sources: Vec<Source> = Vec::new();
         for s in samples.iter().filter(|s| s.lobe == lobe) {
             if !sources.contains(&s.source) {
@@ -501,13 +548,7 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
             .y_label_area_size(s(60))
             .build_cartesian_2d(-6.0..10.0, (0.1..TOP).log_scale())
             .map_err(err)?;
-        lc.configure_mesh()
-            .label_style(("sans-serif", s(13)))
-            .axis_desc_style(("sans-serif", s(14)))
-            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
-            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
-            .axis_style(BLACK.stroke_width(s(1)))
-            .set_all_tick_mark_size(s(5))
+        mesh_style(&mut lc.configure_mesh())
             .x_desc("n (linear)")
             .y_desc("error (ulps, log scale)")
             .y_label_formatter(&|y| format!("{y:.0e}"))
@@ -519,18 +560,30 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
             .y_label_area_size(s(60))
             .build_cartesian_2d((10.0..1e7).log_scale(), (0.1..TOP).log_scale())
             .map_err(err)?;
-        rc.configure_mesh()
-            .label_style(("sans-serif", s(13)))
-            .axis_desc_style(("sans-serif", s(14)))
-            .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
-            .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
-            .axis_style(BLACK.stroke_width(s(1)))
-            .set_all_tick_mark_size(s(5))
+        mesh_style(&mut rc.configure_mesh())
             .x_desc("n (log scale)")
             .x_label_formatter(&|x| format!("{x:.0e}"))
             .y_label_formatter(&|y| format!("{y:.0e}"))
             .draw()
             .map_err(err)?;
+        // The top decade is where NaN, ∞ and errors beyond the scale are drawn: shaded and said.
+        let band = RGBColor(213, 94, 0).mix(0.10).filled();
+        lc.draw_series(std::iter::once(Rectangle::new(
+            [(-6.0, TOP / 10.0), (10.0, TOP)],
+            band,
+        )))
+        .map_err(err)?;
+        rc.draw_series(std::iter::once(Rectangle::new(
+            [(10.0, TOP / 10.0), (1e7, TOP)],
+            band,
+        )))
+        .map_err(err)?;
+        rc.draw_series(std::iter::once(Text::new(
+            "NaN, ∞ or ≥ 10²⁰ ulps: drawn in this band",
+            (14.0, TOP / 2.5),
+            ("sans-serif", s(12)).into_font(),
+        )))
+        .map_err(err)?;
         let l_pts = |src: &Source| series(*src, -6.0, 10.0);
         for &src in &sources {
             let c = colour(src);
@@ -640,24 +693,28 @@ where
         .y_label_area_size(s(50))
         .build_cartesian_2d(0.0..90.0, 0.0..ymax)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .label_style(("sans-serif", s(13)))
-        .axis_desc_style(("sans-serif", s(14)))
-        .bold_line_style(BLACK.mix(0.2).stroke_width(s(1)))
-        .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
-        .axis_style(BLACK.stroke_width(s(1)))
-        .set_all_tick_mark_size(s(5))
+    mesh_style(&mut chart.configure_mesh())
         .x_desc("light angle α from the normal (degrees)")
         .y_desc("F(n)·E(α) = E(α)/E(0)")
         .draw()
         .map_err(err)?;
+    // A curve within a line's width of an earlier one is drawn under it: the legend says so.
+    let close = |a: &[(f64, f64)], b: &[(f64, f64)]| {
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(p, q)| (p.1 - q.1).abs() <= 0.004 * ymax)
+    };
     for (i, (n, pts)) in curves.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
+        let label = match curves[..i].iter().find(|(_, q)| close(pts, q)) {
+            Some((m, _)) => format!("n = {n} (on the n = {m} curve)"),
+            None => format!("n = {n}"),
+        };
         chart
             .draw_series(LineSeries::new(pts.clone(), c.stroke_width(s(2))))
             .map_err(err)?
-            .label(format!("n = {n}"))
+            .label(label)
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + si(18), y)], c.stroke_width(s(2)))
             });
