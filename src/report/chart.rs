@@ -683,6 +683,12 @@ where
         .flat_map(|c| c.1.iter().map(|p| p.1))
         .fold(1.0, f64::max)
         * 1.05;
+    // The axis starts a tenth below the lowest value, not at 0 (Phong's curves stay above ½).
+    let ymin = curves
+        .iter()
+        .flat_map(|c| c.1.iter().map(|p| p.1))
+        .fold(1.0, f64::min);
+    let ymin = ((ymin - 0.05) * 10.0).floor().max(0.0) / 10.0;
     let mut chart = ChartBuilder::on(root)
         .caption(
             format!("{lobe}: normalized albedo F(n)·E(α) against the light angle"),
@@ -691,7 +697,7 @@ where
         .margin(s(12))
         .x_label_area_size(s(40))
         .y_label_area_size(s(50))
-        .build_cartesian_2d(0.0..90.0, 0.0..ymax)
+        .build_cartesian_2d(0.0..90.0, ymin..ymax)
         .map_err(err)?;
     mesh_style(&mut chart.configure_mesh())
         .x_desc("light angle α from the normal (degrees)")
@@ -725,6 +731,18 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn coinciding_albedo_curves_are_said_to_coincide() {
+        let a: Vec<(f64, f64)> = (0..90)
+            .map(|d| (f64::from(d), 1.0 - f64::from(d) / 100.0))
+            .collect();
+        let b: Vec<(f64, f64)> = a.iter().map(|&(x, y)| (x, y - 0.001)).collect();
+        let c: Vec<(f64, f64)> = a.iter().map(|&(x, y)| (x, 0.5 * y + 0.4)).collect();
+        let svg = albedo(crate::lobe::Lobe::Phong, &[(64.0, a), (256.0, b), (1.0, c)]).unwrap();
+        assert!(svg.contains("n = 256 (on the n = 64 curve)"), "{svg}");
+        assert!(!svg.contains("n = 1 (on"), "{svg}");
+    }
 
     #[test]
     fn descale_divides_geometry_and_keeps_the_rest() {
