@@ -45,9 +45,10 @@ pub enum Error {
         "'{0}' is not a name a shader accepts: letters, digits and _, not starting with a digit"
     )]
     NotAName(String),
-    /// A page shows a formula whose box was not recorded (the HTML writes MathML from boxes only).
+    /// A generated page refers to something its generator did not make: a formula whose box was
+    /// not recorded (the HTML writes MathML from boxes only), a chart that was not drawn.
     #[error("a generated page is inconsistent: {0}")]
-    FormulaWithoutBox(String),
+    Inconsistent(String),
     /// WGSL has no 64-bit float (bad input).
     #[error("WGSL has no f64 type; its constants are f32")]
     WgslHasNoF64,
@@ -94,7 +95,7 @@ impl Error {
             Error::NotAFileName(_)
             | Error::Image(_)
             | Error::BuiltinDerivation(_)
-            | Error::FormulaWithoutBox(_) => false,
+            | Error::Inconsistent(_) => false,
             Error::Lobe(e) => e.is_bad_input(),
             Error::Albedo(e) => e.is_bad_input(),
             Error::Study(e) => e.is_bad_input(),

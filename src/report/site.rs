@@ -382,19 +382,22 @@ fn bench_pages(json: &str) -> Result<Vec<Page>> {
     let mut keys: Vec<(Lobe, i64)> = points.iter().map(|p| (p.lobe, p.n)).collect();
     keys.sort();
     keys.dedup();
-    let chart = |name: &str| -> Page {
-        let f = charts
-            .iter()
-            .find(|f| f.name == name)
-            .expect("bench_charts draws it");
-        Page {
+    // A chart the page names but the bundle did not draw is the generator's inconsistency,
+    // reported as such rather than a panic.
+    let chart = |name: &str| -> Result<Page> {
+        let f = charts.iter().find(|f| f.name == name).ok_or_else(|| {
+            Error::Inconsistent(format!(
+                "the speed page names bench/{name}, which was not drawn"
+            ))
+        })?;
+        Ok(Page {
             path: format!("bench/{name}"),
             text: String::from_utf8_lossy(&f.bytes).into_owned(),
             math: MathMap::new(),
-        }
+        })
     };
     for (lobe, n) in keys {
-        let page = chart(&format!("digits-vs-time-{lobe}-n{n}.svg"));
+        let page = chart(&format!("digits-vs-time-{lobe}-n{n}.svg"))?;
         let _ = writeln!(
             s,
             "## {lobe}, n = {n}\n\n![{lobe} n = {n}]({})\n",
@@ -402,7 +405,7 @@ fn bench_pages(json: &str) -> Result<Vec<Page>> {
         );
         pages.push(page);
     }
-    let page = chart("claimed-vs-actual.svg");
+    let page = chart("claimed-vs-actual.svg")?;
     let name = page.path.clone();
     pages.push(page);
     let _ = writeln!(
@@ -580,7 +583,7 @@ fn mathml(tex: &str, display: bool, math: &MathMap, stem: &str) -> Result<String
             mathml_element(b, true)
         )),
         Some(b) => Ok(mathml_element(b, false)),
-        None => Err(Error::FormulaWithoutBox(format!(
+        None => Err(Error::Inconsistent(format!(
             "{stem}: the formula ${tex}$ has no box to write MathML from"
         ))),
     }
@@ -879,7 +882,7 @@ mod tests {
     #[test]
     fn a_formula_without_its_box_is_an_error_not_a_translation() {
         let r = to_html("the value $x + 1$ here", "p", &MathMap::new());
-        assert!(matches!(r, Err(Error::FormulaWithoutBox(_))), "{r:?}");
+        assert!(matches!(r, Err(Error::Inconsistent(_))), "{r:?}");
         let mut math = MathMap::new();
         let b = super::super::typeset::text_box("x + 1");
         let tex = record(&b, &mut math);
