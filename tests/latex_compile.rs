@@ -2,18 +2,13 @@
 //! brdfnorm.tex and on `derive --format latex` for every lobe, and fails on any error or any
 //! overfull box wider than 10 pt. Skipped, and saying so, where pdflatex is not installed.
 
+mod common;
+
 use std::process::Command;
 
 #[test]
 fn the_latex_outputs_compile_without_overfull_boxes() {
-    let have = Command::new("pdflatex")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !have {
-        eprintln!(
-            "skipped: pdflatex is not installed (scripts/compile-latex.sh installs it as root)"
-        );
+    if !common::have_pdflatex() {
         return;
     }
     let o = Command::new(concat!(

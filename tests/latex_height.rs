@@ -6,6 +6,8 @@
 //! skips included, and the box's height read from TeX's log. Skipped, and saying so, where
 //! pdflatex is not installed.
 
+mod common;
+
 use std::process::Command;
 
 /// The text between the section heading's line and `\end{document}`.
@@ -42,12 +44,7 @@ fn height(body: &str, dir: &std::path::Path, name: &str) -> f64 {
 
 #[test]
 fn the_generated_derivation_is_at_most_a_quarter_taller_than_the_hand_typeset_one() {
-    let have = Command::new("pdflatex")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !have {
-        eprintln!("skipped: pdflatex is not installed (scripts/compile-latex.sh installs it)");
+    if !common::have_pdflatex() {
         return;
     }
     let hand = std::fs::read_to_string(concat!(

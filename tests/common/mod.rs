@@ -40,3 +40,16 @@ pub fn first_false_at(src: &str, kind: Kind, line: usize) {
         "line {line}: {v:?}\n{src}"
     );
 }
+
+/// Whether pdflatex runs here; a test that needs it says so and passes when it does not
+/// (`scripts/compile-latex.sh` installs it as root).
+pub fn have_pdflatex() -> bool {
+    let have = std::process::Command::new("pdflatex")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !have {
+        eprintln!("skipped: pdflatex is not installed (scripts/compile-latex.sh installs it)");
+    }
+    have
+}
