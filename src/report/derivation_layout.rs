@@ -6,7 +6,7 @@
 //! (one `aligned` display) and, through the Markdown's formula map, as MathML.
 
 use super::math_box::{AlignedRow, MathBox, MathMap, Op, Prose, record};
-use super::typeset::{note_prose, rule_formula, rule_prose, text_box, text_box_inline};
+use super::typeset::{n_relation, note_prose, rule_formula, rule_prose, text_box};
 use crate::derivation::Rule;
 use crate::derivation::check::{ChainReport, StepReport, Strength};
 
@@ -41,10 +41,6 @@ fn n() -> MathBox {
     MathBox::letter("n")
 }
 
-fn number(s: &str) -> MathBox {
-    text_box_inline(&s.replace('−', "-"))
-}
-
 /// The mark of a false step: ✗, `\times` in LaTeX.
 fn false_mark() -> Prose {
     let mut p = Prose::default();
@@ -59,20 +55,13 @@ fn false_mark() -> Prose {
 fn conditions(st: &StepReport) -> Prose {
     let mut p = Prose::default();
     if let Some(l) = &st.lower_bound {
-        p.push_math(MathBox::Row(vec![n(), MathBox::Op(Op::Gt), number(l)]));
+        p.push_math(n_relation(Op::Gt, &[l]));
     }
     if !st.excluded.is_empty() {
         if !p.is_empty() {
             p.push_text(" and ");
         }
-        let mut items = vec![n(), MathBox::Op(Op::Ne)];
-        for (k, e) in st.excluded.iter().enumerate() {
-            if k > 0 {
-                items.push(MathBox::Op(Op::Comma));
-            }
-            items.push(number(e));
-        }
-        p.push_math(MathBox::Row(items));
+        p.push_math(n_relation(Op::Ne, &st.excluded));
     }
     if p.is_empty() {
         p.push_text("all ");
@@ -167,7 +156,7 @@ pub fn layout(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> Layo
             note.push_text(" false");
             if let Some(w) = &st.witness {
                 note.push_text(" at ");
-                note.push_math(MathBox::Row(vec![n(), MathBox::Op(Op::Eq), number(&w.n)]));
+                note.push_math(n_relation(Op::Eq, &[&w.n]));
             }
         } else if st.strength != Strength::Unchecked && Some(kind(st)) != typical {
             note.push_text(match st.strength {
@@ -182,11 +171,7 @@ pub fn layout(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> Layo
         }
         if let (Some(k), Some(v)) = (at, &st.value_at) {
             note.push_text("; at ");
-            note.push_math(MathBox::Row(vec![
-                n(),
-                MathBox::Op(Op::Eq),
-                number(&k.to_string()),
-            ]));
+            note.push_math(n_relation(Op::Eq, &[k.to_string()]));
             note.push_text(&format!(": {v}"));
         }
         rows.push(AlignedRow {
@@ -216,15 +201,15 @@ pub fn summary(r: &ChainReport) -> Prose {
         .iter()
         .filter(|s| s.strength != Strength::Unchecked)
         .collect();
-    let first = verified.first().map(|s| kind(s));
-    match first {
+    let kinds: Vec<(Strength, Prose, bool)> = verified.iter().map(|s| kind(s)).collect();
+    match kinds.first() {
         Some((Strength::Symbolic, conds, _))
-            if verified
+            if kinds
                 .iter()
-                .all(|s| kind(s).0 == Strength::Symbolic && kind(s).1 == conds) =>
+                .all(|(st, c, _)| *st == Strength::Symbolic && c == conds) =>
         {
             let mut p = Prose::text("proved for ");
-            p.extend(conds);
+            p.extend(conds.clone());
             p
         }
         Some(_) => Prose::text("not every step proved symbolically"),
@@ -249,7 +234,7 @@ fn certificate(
         p.push_text("), is false");
         if let Some(w) = &st.witness {
             p.push_text(": at ");
-            p.push_math(MathBox::Row(vec![n(), MathBox::Op(Op::Eq), number(&w.n)]));
+            p.push_math(n_relation(Op::Eq, &[&w.n]));
             p.push_text(&format!(
                 " the left side is {} but the right side is {}",
                 w.lhs, w.rhs
@@ -282,11 +267,11 @@ fn certificate(
         p.push_text("checked exactly at ");
         p.push_text(&format!("the {exact} integers "));
         p.push_math(MathBox::Row(vec![
-            number(&a.to_string()),
+            super::typeset::text_box_inline(&a.to_string()),
             MathBox::Op(Op::Le),
             n(),
             MathBox::Op(Op::Le),
-            number(&b.to_string()),
+            super::typeset::text_box_inline(&b.to_string()),
         ]));
         let mut undefined: Vec<i64> = verified
             .iter()
@@ -296,14 +281,8 @@ fn certificate(
         undefined.dedup();
         if !undefined.is_empty() {
             p.push_text(" (at ");
-            let mut items = vec![n(), MathBox::Op(Op::Eq)];
-            for (k, u) in undefined.iter().enumerate() {
-                if k > 0 {
-                    items.push(MathBox::Op(Op::Comma));
-                }
-                items.push(number(&u.to_string()));
-            }
-            p.push_math(MathBox::Row(items));
+            let values: Vec<String> = undefined.iter().map(i64::to_string).collect();
+            p.push_math(n_relation(Op::Eq, &values));
             p.push_text(" only where both sides are defined)");
         }
     }

@@ -59,9 +59,8 @@ fn header(lobe: Lobe, r: &crate::derivation::check::ChainReport) -> Header {
         Ok(Ast::Hemisphere(body)) => typeset(&body),
         _ => text_box(first),
     };
+    use super::typeset::n_relation;
     let n = || MathBox::letter("n");
-    let num = |s: &str| super::typeset::text_box_inline(s);
-    let rel = |op, v: &str| MathBox::Row(vec![n(), MathBox::Op(op), num(v)]);
     let mut domain = Prose::default();
     let ln2 = MathBox::Apply {
         func: "ln",
@@ -70,27 +69,21 @@ fn header(lobe: Lobe, r: &crate::derivation::check::ChainReport) -> Header {
     };
     match lobe {
         Lobe::Phong => {
-            domain.push_math(rel(Op::Gt, "-1"));
+            domain.push_math(n_relation(Op::Gt, &["-1"]));
         }
         Lobe::PhongBrdf => {
-            domain.push_math(rel(Op::Gt, "-2"));
+            domain.push_math(n_relation(Op::Gt, &["-2"]));
         }
         Lobe::BlinnPhongBrdf => {
             domain.push_text("every real ").push_math(n());
             domain.push_text(" (with ").push_math(ln2).push_text(" at ");
-            domain.push_math(MathBox::Row(vec![
-                n(),
-                MathBox::Op(Op::Eq),
-                num("-2"),
-                MathBox::Op(Op::Comma),
-                num("-4"),
-            ]));
+            domain.push_math(n_relation(Op::Eq, &["-2", "-4"]));
             domain.push_text(")");
         }
         Lobe::BlinnPhong => {
             domain.push_text("every real ").push_math(n());
             domain.push_text(" (with ").push_math(ln2).push_text(" at ");
-            domain.push_math(rel(Op::Eq, "-2")).push_text(")");
+            domain.push_math(n_relation(Op::Eq, &["-2"])).push_text(")");
         }
     }
     Header {
@@ -243,13 +236,6 @@ fn lobe_page(
     use super::math_box::{Op, markdown_text};
     let mut math = MathMap::new();
     let h = header(lobe, r);
-    let n_is = |v: &str| {
-        MathBox::Row(vec![
-            MathBox::letter("n"),
-            MathBox::Op(Op::Eq),
-            super::typeset::text_box_inline(v),
-        ])
-    };
     let mut intro = Prose::text("The lobe at ");
     intro.push_math(MathBox::Row(vec![
         MathBox::letter("L"),
@@ -307,7 +293,7 @@ fn lobe_page(
                         "- {what} by at most {} at ",
                         super::studies::percent(sign * e.rel, 7).trim_start_matches('+')
                     ));
-                    p.push_math(n_is(&e.at.to_string()));
+                    p.push_math(super::typeset::n_relation(Op::Eq, &[&e.at]));
                 }
                 None => {
                     p.push_text(&format!(

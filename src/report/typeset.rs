@@ -474,18 +474,38 @@ pub fn mathml(a: &Ast) -> String {
 /// assert_eq!(latex(&text_box("Iₙ")), "I_{n}");
 /// ```
 pub fn text_box(text: &str) -> MathBox {
-    match crate::derivation::parser::parse_expr(text) {
-        Ok(a) => typeset(&a),
-        Err(_) => name(text.trim().replace('ₙ', "_n").as_str()),
-    }
+    text_box_in(text, LINE)
 }
 
 /// [`text_box`] in a sentence ([`typeset_inline`]).
 pub fn text_box_inline(text: &str) -> MathBox {
+    text_box_in(text, SCRIPT)
+}
+
+fn text_box_in(text: &str, cx: Ctx) -> MathBox {
     match crate::derivation::parser::parse_expr(text) {
-        Ok(a) => typeset_inline(&a),
+        Ok(a) => boxed(&present(&a), cx),
         Err(_) => name(text.trim().replace('ₙ', "_n").as_str()),
     }
+}
+
+/// `n op v₁, v₂, …`: the exponent related to values written as the kernel writes them (a `−` is
+/// read as a minus), e.g. `n ≠ −2, −4`, `n > −1`, `n = 3/2`.
+///
+/// ```
+/// use brdfnorm::report::math_box::{Op, latex};
+/// use brdfnorm::report::typeset::n_relation;
+/// assert_eq!(latex(&n_relation(Op::Ne, &["−2", "−4"])), "n \\ne -2, -4");
+/// ```
+pub fn n_relation<S: AsRef<str>>(op: Op, values: &[S]) -> MathBox {
+    let mut items = vec![MathBox::letter("n"), MathBox::Op(op)];
+    for (k, v) in values.iter().enumerate() {
+        if k > 0 {
+            items.push(MathBox::Op(Op::Comma));
+        }
+        items.push(text_box_inline(&v.as_ref().replace('−', "-")));
+    }
+    MathBox::Row(items)
 }
 
 /// [`text_box`] as LaTeX.
