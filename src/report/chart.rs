@@ -2,6 +2,7 @@
 //! are small — and PNG for the LaTeX document, which pdflatex cannot include as SVG.
 
 use plotters::chart::MeshStyle;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use crate::numeric::quadrature::Claim;
@@ -146,42 +147,73 @@ fn ensure_font() {
     });
 }
 
-/// The legend box, in one style for every chart.
-fn legend<'a, DB, X, Y>(
-    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    pos: SeriesLabelPosition,
-) -> Result<(), ChartError>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    legend_sized(chart, pos, None)
+/// One entry of a legend drawn beside a plot: the series' colour, its line (0 solid, 1 dashed,
+/// 2 dotted, as drawn by [`draw_line`]) and whether its points are marked (circle, triangle,
+/// cross by the same index).
+struct KeyEntry {
+    label: String,
+    colour: RGBColor,
+    kind: usize,
+    marked: bool,
 }
 
-/// [`legend`] with a smaller label font for charts with many series.
-fn legend_sized<'a, DB, X, Y>(
+/// A series' line: solid, dashed or dotted by `kind`, so series of one colour stay apart.
+fn draw_line<'a, DB, X, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    pos: SeriesLabelPosition,
-    font: Option<u32>,
+    series: Vec<(f64, f64)>,
+    c: RGBColor,
+    kind: usize,
 ) -> Result<(), ChartError>
 where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let mut labels = chart.configure_series_labels();
-    labels
-        .position(pos)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.stroke_width(s(1)))
-        // The sample line's area, at the drawing scale, so the label does not overlap it.
-        .legend_area_size(s(26))
-        .label_font(("sans-serif", s(13)));
-    if let Some(size) = font {
-        labels.label_font(("sans-serif", s(size)));
+    let style = c.stroke_width(s(2));
+    match kind {
+        0 => chart.draw_series(LineSeries::new(series, style)),
+        1 => chart.draw_series(DashedLineSeries::new(series, s(8), s(5), style)),
+        _ => chart.draw_series(DashedLineSeries::new(series, s(2), s(4), style)),
     }
-    labels.draw().map_err(err)
+    .map_err(err)?;
+    Ok(())
+}
+
+/// The legend in its own area beside the plot, so that no data hides under it: a sample of each
+/// line (with its dash and marker) and its name, one row each from `top`, rows shrinking (to a
+/// floor of 14 pixels) when there are many entries.
+fn side_key<DB: DrawingBackend>(
+    key: &DrawingArea<DB, plotters::coord::Shift>,
+    entries: &[KeyEntry],
+    top: u32,
+) -> Result<(), ChartError>
+where
+    DB::ErrorType: 'static,
+{
+    let height = key.dim_in_pixel().1;
+    let room = height.saturating_sub(top + s(40));
+    let row = s(19).min((room / entries.len().max(1) as u32).max(s(14)));
+    for (k, e) in entries.iter().enumerate() {
+        let y = (top + row * k as u32) as i32;
+        let style = e.colour.stroke_width(s(2));
+        let sample = vec![(si(6), y), (si(34), y)];
+        match e.kind {
+            0 => key.draw(&PathElement::new(sample, style)),
+            1 => key.draw(&DashedPathElement::new(sample, s(8), s(5), style)),
+            _ => key.draw(&DashedPathElement::new(sample, s(2), s(4), style)),
+        }
+        .map_err(err)?;
+        if e.marked {
+            mark(key, e.kind, (si(20), y), e.colour)?;
+        }
+        key.draw(&Text::new(
+            e.label.clone(),
+            (si(42), y - si(7)),
+            ("sans-serif", s(12)).into_font(),
+        ))
+        .map_err(err)?;
+    }
+    Ok(())
 }
 
 /// The mesh in the house style, at the drawing scale: 13-pixel labels, 14-pixel axis
@@ -200,35 +232,6 @@ where
         .light_line_style(BLACK.mix(0.07).stroke_width(s(1)))
         .axis_style(BLACK.stroke_width(s(1)))
         .set_all_tick_mark_size(s(5))
-}
-
-/// A labelled curve with its points marked, in colour `c`.
-fn line_with_points<'a, DB, X, Y>(
-    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
-    series: Vec<(f64, f64)>,
-    c: RGBColor,
-    label: String,
-) -> Result<(), ChartError>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
-{
-    chart
-        .draw_series(LineSeries::new(series.clone(), c.stroke_width(s(2))))
-        .map_err(err)?
-        .label(label)
-        .legend(move |(x, y)| {
-            PathElement::new(vec![(x, y), (x + si(18), y)], c.stroke_width(s(2)))
-        });
-    chart
-        .draw_series(
-            series
-                .into_iter()
-                .map(|(x, y)| Circle::new((x, y), s(3), c.filled())),
-        )
-        .map_err(err)?;
-    Ok(())
 }
 
 fn err<E: std::fmt::Display>(e: E) -> ChartError {
@@ -318,13 +321,7 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
             targets.dedup();
             let kind = targets.iter().position(|&t| t == d).unwrap_or(0);
             let c = color(m);
-            let style = c.stroke_width(s(2));
-            match kind {
-                0 => chart.draw_series(LineSeries::new(series.clone(), style)),
-                1 => chart.draw_series(DashedLineSeries::new(series.clone(), s(8), s(5), style)),
-                _ => chart.draw_series(DashedLineSeries::new(series.clone(), s(2), s(4), style)),
-            }
-            .map_err(err)?;
+            draw_line(&mut chart, series.clone(), c, kind)?;
             let pts = series.iter().copied();
             match kind {
                 0 => chart.draw_series(pts.map(|p| Circle::new(p, s(3), c.filled()))),
@@ -336,23 +333,14 @@ pub fn digits_vs_time(points: &[Point], title: &str) -> Chart {
                 Some(d) => format!("{} @{d}", m.name()),
                 None => m.name().to_string(),
             };
-            entries.push((label, c, kind));
+            entries.push(KeyEntry {
+                label,
+                colour: c,
+                kind,
+                marked: true,
+            });
         }
-        // The legend, beside the plot: a sample of each line with its marker, then its name.
-        let row = s(19).min((s(500) / entries.len().max(1) as u32).max(s(14)));
-        for (k, (label, c, kind)) in entries.iter().enumerate() {
-            let y = (s(50) + row * k as u32) as i32;
-            let style = c.stroke_width(s(2));
-            key.draw(&PathElement::new(vec![(si(6), y), (si(34), y)], style))
-                .map_err(err)?;
-            mark(&key, *kind, (si(20), y), *c)?;
-            key.draw(&Text::new(
-                label.clone(),
-                (si(42), y - si(7)),
-                ("sans-serif", s(12)).into_font(),
-            ))
-            .map_err(err)?;
-        }
+        side_key(&key, &entries, s(50))?;
         root.present().map_err(err)?;
     }
     Ok(descale(&svg))
@@ -376,8 +364,9 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
         };
         let nmax = (*ns.last().unwrap_or(&1)).max(1) as f64;
         let dmax = 17.5;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", s(20)))
+        let root = root.titled(title, ("sans-serif", s(20))).map_err(err)?;
+        let (plot, key) = root.split_horizontally(s(700));
+        let mut chart = ChartBuilder::on(&plot)
             .margin(s(12))
             .x_label_area_size(s(40))
             .y_label_area_size(s(50))
@@ -389,6 +378,7 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
             .y_desc("correct digits within the budget")
             .draw()
             .map_err(err)?;
+        let mut entries = Vec::new();
         for m in Method::ALL.into_iter().filter(|m| m.is_f64()) {
             let series: Vec<(f64, f64)> = ns
                 .iter()
@@ -405,9 +395,18 @@ pub fn digits_vs_n(points: &[Point], budget: f64, title: &str) -> Chart {
                 continue;
             }
             let c = color(m);
-            line_with_points(&mut chart, series, c, m.name().to_string())?;
+            draw_line(&mut chart, series.clone(), c, 0)?;
+            chart
+                .draw_series(series.into_iter().map(|p| Circle::new(p, s(3), c.filled())))
+                .map_err(err)?;
+            entries.push(KeyEntry {
+                label: m.name().to_string(),
+                colour: c,
+                kind: 0,
+                marked: true,
+            });
         }
-        legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        side_key(&key, &entries, s(50))?;
         root.present().map_err(err)?;
     }
     Ok(descale(&svg))
@@ -496,7 +495,7 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
     const TOP: f64 = 1e20;
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (s(1200), s(620))).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (s(1400), s(620))).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let root = root
             .titled(
@@ -504,7 +503,8 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
                 ("sans-serif", s(20)),
             )
             .map_err(err)?;
-        let (left, right) = root.split_horizontally(s(480));
+        let (plots, key) = root.split_horizontally(s(1180));
+        let (left, right) = plots.split_horizontally(s(480));
         let mut sources: Vec<Source> = Vec::new();
         for s in samples.iter().filter(|s| s.lobe == lobe) {
             if !sources.contains(&s.source) {
@@ -585,19 +585,22 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
         )))
         .map_err(err)?;
         let l_pts = |src: &Source| series(*src, -6.0, 10.0);
+        let mut entries = Vec::new();
         for &src in &sources {
             let c = colour(src);
-            let l = series(src, -6.0, 10.0);
-            lc.draw_series(LineSeries::new(l, c.stroke_width(s(2))))
-                .map_err(err)?;
+            // f32 dashed beside its f64 of the same hue: told apart without the lightness.
+            let kind = usize::from(matches!(src, Source::Form(_, Binary::F32)));
+            draw_line(&mut lc, series(src, -6.0, 10.0), c, kind)?;
             let r = series(src, 10.0, 1e7);
-            rc.draw_series(LineSeries::new(r.clone(), c.stroke_width(s(2))))
-                .map_err(err)?
-                .label(src.label())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + si(18), y)], c.stroke_width(s(2)))
-                });
-            if matches!(src, Source::Method(_)) {
+            draw_line(&mut rc, r.clone(), c, kind)?;
+            let marked = matches!(src, Source::Method(_));
+            entries.push(KeyEntry {
+                label: src.label(),
+                colour: c,
+                kind,
+                marked,
+            });
+            if marked {
                 for (chart_pts, is_left) in [(l_pts(&src), true), (r, false)] {
                     let marks = chart_pts
                         .into_iter()
@@ -610,7 +613,7 @@ pub fn stability(samples: &[crate::study::stability::Sample], lobe: crate::lobe:
                 }
             }
         }
-        legend_sized(&mut rc, SeriesLabelPosition::UpperRight, Some(11))?;
+        side_key(&key, &entries, s(40))?;
         root.present().map_err(err)?;
     }
     Ok(descale(&svg))
@@ -642,6 +645,9 @@ pub fn albedo_png(
 }
 
 const ALBEDO_SIZE: (u32, u32) = (900, 560);
+
+/// The legend's column beside the albedo plot: room for "n = 256 (on the n = 64 curve)".
+const ALBEDO_KEY_WIDTH: u32 = 200;
 
 /// The PNG's display size, smaller than the SVG's: included at 0.9 of the LaTeX document's text
 /// width (about 435 pt), its 13-pixel labels print at 13/640·435 ≈ 8.8 pt.
@@ -689,11 +695,15 @@ where
         .flat_map(|c| c.1.iter().map(|p| p.1))
         .fold(1.0, f64::min);
     let ymin = ((ymin - 0.05) * 10.0).floor().max(0.0) / 10.0;
-    let mut chart = ChartBuilder::on(root)
-        .caption(
-            format!("{lobe}: normalized albedo F(n)·E(α) against the light angle"),
+    let root = root
+        .titled(
+            &format!("{lobe}: normalized albedo F(n)·E(α) against the light angle"),
             ("sans-serif", s(20)),
         )
+        .map_err(err)?;
+    let width = root.dim_in_pixel().0;
+    let (plot, key) = root.split_horizontally(width - s(ALBEDO_KEY_WIDTH));
+    let mut chart = ChartBuilder::on(&plot)
         .margin(s(12))
         .x_label_area_size(s(40))
         .y_label_area_size(s(50))
@@ -704,28 +714,30 @@ where
         .y_desc("F(n)·E(α) = E(α)/E(0)")
         .draw()
         .map_err(err)?;
-    // A curve within a line's width of an earlier one is drawn under it: the legend says so.
+    // A curve within a line's width of an earlier one is drawn dashed over it, and the legend
+    // says so.
     let close = |a: &[(f64, f64)], b: &[(f64, f64)]| {
         a.len() == b.len()
             && a.iter()
                 .zip(b)
                 .all(|(p, q)| (p.1 - q.1).abs() <= 0.004 * ymax)
     };
+    let mut entries = Vec::new();
     for (i, (n, pts)) in curves.iter().enumerate() {
         let c = PALETTE[i % PALETTE.len()];
-        let label = match curves[..i].iter().find(|(_, q)| close(pts, q)) {
-            Some((m, _)) => format!("n = {n} (on the n = {m} curve)"),
-            None => format!("n = {n}"),
+        let (label, kind) = match curves[..i].iter().find(|(_, q)| close(pts, q)) {
+            Some((m, _)) => (format!("n = {n} (on the n = {m} curve)"), 1),
+            None => (format!("n = {n}"), 0),
         };
-        chart
-            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(s(2))))
-            .map_err(err)?
-            .label(label)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + si(18), y)], c.stroke_width(s(2)))
-            });
+        draw_line(&mut chart, pts.clone(), c, kind)?;
+        entries.push(KeyEntry {
+            label,
+            colour: c,
+            kind,
+            marked: false,
+        });
     }
-    legend(&mut chart, SeriesLabelPosition::LowerLeft)
+    side_key(&key, &entries, s(50))
 }
 
 #[cfg(test)]
