@@ -655,7 +655,9 @@ fn write_mathml(b: &MathBox, out: &mut String) {
                 out.push_str("<mtr>");
                 out.push_str(&cell("right", &lhs));
                 out.push_str(&cell("left", &rhs));
-                out.push_str(&cell("left", &r.note.mathml()));
+                // One child per cell: a reflowed cell (phone width) lays its children out as
+                // blocks, so the note's words and formulas stay together in one row.
+                out.push_str(&cell("left", &format!("<mrow>{}</mrow>", r.note.mathml())));
                 out.push_str("</mtr>");
             }
             out.push_str("</mtable>");
