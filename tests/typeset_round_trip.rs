@@ -122,9 +122,43 @@ fn typesets_as_a_mathematician_would() {
     let a = parse_expr("Iₙ + 1").unwrap();
     assert_eq!(latex(&a), "I_{n} + 1");
     assert_eq!(back(&a), a);
+    // Two capitals are unit vectors in a rendering text: their product is a dot product, and
+    // reads back as the same product.
+    let rv = parse_expr("R*V").unwrap();
+    assert_eq!(latex(&rv), "R \\cdot V");
+    assert_eq!(back(&rv), rv);
+    assert!(!t("R*t").contains("cdot"));
     // The canonical factor order of tests/data/hand/blinn-phong-brdf.tex.
     assert_eq!(
         t("[4/(n+2)*((1+t)/2)^((n+2)/2)*t]_0^1"),
         "\\left[\\frac{4t}{n + 2}\\left(\\frac{1 + t}{2}\\right)^{(n + 2)/2}\\right]_{0}^{1}"
     );
+}
+
+/// Every fact of a built-in step is typeset from its typed values: its words are the fact's, and
+/// no formula of the kernel's falls back to text (a `=`, `^` or `∫` in a word run would be one).
+#[test]
+fn every_builtin_fact_is_set_as_formulas() {
+    use brdfnorm::report::math_box::Inline;
+    use brdfnorm::report::typeset::fact_prose;
+    let mut facts = 0;
+    for lobe in Lobe::ALL {
+        for st in builtin::derivation(lobe).unwrap().steps {
+            for f in &st.facts {
+                facts += 1;
+                for piece in fact_prose(f).0 {
+                    match piece {
+                        Inline::Text(t) => assert!(
+                            !t.contains(['=', '^', '∫', '↦']),
+                            "{lobe}: the fact {f} left {t:?} as words"
+                        ),
+                        Inline::Math(_) => {}
+                    }
+                }
+            }
+        }
+    }
+    // Phong: lobe, Iₙ, by parts, the vanishing cosine, reappears, substitutes (×2 lobes); the
+    // Blinn–Phong chains add the half-angle range, the bounds and the power rule.
+    assert!(facts >= 20, "{facts} facts");
 }

@@ -7,6 +7,7 @@
 
 use rug::Rational;
 
+use super::fact::{Fact, LobeAngle};
 use super::reappearing_integral::solve_linear;
 use super::rules::{bracket_factored, canon_expr, integral_factored, integrate_by_parts};
 use super::{Derivation, Rule, Step};
@@ -27,26 +28,35 @@ fn one() -> Affine {
 fn two_pi() -> Closed {
     Closed::int(2).mul(&Closed::pi_pow(1))
 }
-fn step(subject: &str, expr: Expr, rule: Rule, note: impl Into<String>) -> Step {
+fn step(subject: &str, expr: Expr, rule: Rule, facts: Vec<Fact>) -> Step {
     Step {
         subject: subject.into(),
         defines: None,
         expr,
         rule,
-        note: note.into(),
+        facts,
     }
 }
 
 /// The first two steps of every chain: the energy as a hemisphere integral, and in spherical
 /// coordinates (the integrand then carries the sin θ of dω).
-fn opening(lobe: &Integrand, integrand: &Integrand, note: String) -> Vec<Step> {
+fn opening(lobe: &Integrand, integrand: &Integrand, angle: LobeAngle) -> Vec<Step> {
+    let fact = Fact::Lobe {
+        lobe: lobe.clone(),
+        angle,
+    };
     vec![
-        step("E", Expr::Hemisphere(lobe.clone()), Rule::Definition, note),
+        step(
+            "E",
+            Expr::Hemisphere(lobe.clone()),
+            Rule::Definition,
+            vec![fact],
+        ),
         step(
             "E",
             Expr::Double(integrand.clone()),
             Rule::SphericalCoordinates,
-            "",
+            vec![],
         ),
     ]
 }
@@ -69,8 +79,8 @@ pub struct BuiltinError {
 /// [`BuiltinError`] only if the kernel cannot perform a step (never for the built-in chains).
 pub fn derivation(lobe: Lobe) -> Result<Derivation, BuiltinError> {
     let steps = match lobe {
-        Lobe::Phong => phong(Affine::n(), "cos^n θ"),
-        Lobe::PhongBrdf => phong(Affine::n().add_const(1), "cos^(n+1) θ"),
+        Lobe::Phong => phong(Affine::n()),
+        Lobe::PhongBrdf => phong(Affine::n().add_const(1)),
         Lobe::BlinnPhongBrdf => blinn_phong(true),
         Lobe::BlinnPhong => blinn_phong(false),
     }
@@ -80,7 +90,7 @@ pub fn derivation(lobe: Lobe) -> Result<Derivation, BuiltinError> {
 
 /// docs/math.md, § Derivation 1: Phong, with lobe cos^w θ (w = n, or n + 1 for the modified
 /// Phong BRDF).
-fn phong(w: Affine, lobe_text: &str) -> Result<Vec<Step>, OutOfClass> {
+fn phong(w: Affine) -> Result<Vec<Step>, OutOfClass> {
     let mut sides = Sides::new();
     let lobe = theta(Closed::int(1), &[(Atom::Cos, w.clone())]);
     let sin = theta(Closed::int(1), &[(Atom::Sin, one())]);
@@ -91,16 +101,15 @@ fn phong(w: Affine, lobe_text: &str) -> Result<Vec<Step>, OutOfClass> {
         hi: Bound::HalfPi,
     };
     let named = Expr::Named("Iₙ".into(), Box::new(i_n.clone()));
-    let mut steps = opening(
-        &lobe,
-        &integrand,
-        format!("lobe {lobe_text} at L = N (R = N, R·V = cos θ)"),
-    );
+    let mut steps = opening(&lobe, &integrand, LobeAngle::Mirror);
     steps.extend([step(
         "E",
         Expr::prod(vec![Expr::c(two_pi()), named.clone()]),
         Rule::AzimuthIntegral,
-        format!("Iₙ := {i_n}"),
+        vec![Fact::Names {
+            name: "Iₙ".into(),
+            value: i_n.clone(),
+        }],
     )]);
     // Iₙ by parts with f = cos^w θ, g′ = sin θ.
     let (boundary, rest) = integrate_by_parts(&lobe, &sin, &mut sides)?;
@@ -116,10 +125,12 @@ fn phong(w: Affine, lobe_text: &str) -> Result<Vec<Step>, OutOfClass> {
         "Iₙ",
         ibp,
         Rule::IntegrationByParts,
-        format!(
-            "f = {lobe}, g′ = sin θ: f′ = {}, g = −cos θ",
-            lobe.derivative()?
-        ),
+        vec![Fact::ByParts {
+            f: lobe.clone(),
+            g_prime: sin.clone(),
+            f_prime: lobe.derivative()?,
+            g: sin.antiderivative(&mut Sides::new())?,
+        }],
     );
     first.defines = Some(i_n.clone());
     steps.push(first);
@@ -141,24 +152,28 @@ fn phong(w: Affine, lobe_text: &str) -> Result<Vec<Step>, OutOfClass> {
         Rule::EvaluateBrackets,
         // The boundary term is −cos^(w+1) θ: it vanishes at π/2 only for w + 1 > 0, said in
         // the lobe's own exponent (n + 1 or n + 2), never in the kernel's name w.
-        {
-            let w1 = w.add_const(1);
-            format!("cos^({w1})(π/2) = 0 for {w1} > 0")
-        },
+        vec![Fact::CosVanishes {
+            exponent: w.add_const(1),
+        }],
     ));
     let solved = solve_linear(&linear, "Iₙ", &mut sides)?;
     steps.push(step(
         "Iₙ",
         canon_expr(&solved),
         Rule::SolveLinear,
-        "Iₙ appears on both sides",
+        vec![Fact::Reappears {
+            name: "Iₙ".into()
+        }],
     ));
     let e = Canon::closed(two_pi()).mul(&solved);
     steps.push(step(
         "E",
         canon_expr(&e),
         Rule::SubstituteValue,
-        "E = 2π Iₙ",
+        vec![Fact::Substitutes {
+            subject: "E".into(),
+            value: Expr::prod(vec![Expr::c(two_pi()), named.clone()]),
+        }],
     ));
     steps.push(reciprocal(&e)?);
     Ok(steps)
@@ -168,7 +183,7 @@ fn reciprocal(e: &Canon) -> Result<Step, OutOfClass> {
     let f = Canon::closed(Closed::int(1))
         .div(e)
         .map_err(|_| OutOfClass("E = 0".into()))?;
-    let mut s = step("F", canon_expr(&f), Rule::Reciprocal, "");
+    let mut s = step("F", canon_expr(&f), Rule::Reciprocal, vec![]);
     s.defines = Some(Expr::Quot(
         Box::new(Expr::c(Closed::int(1))),
         Box::new(canon_expr(e)),
@@ -192,12 +207,7 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
     let sin = theta(Closed::int(1), &[(Atom::Sin, one())]);
     let integrand = lobe.mul(&sin);
     let pi2 = Expr::c(two_pi());
-    let text = if with_cos {
-        "cos^n(θ/2) · cos θ"
-    } else {
-        "cos^n(θ/2)"
-    };
-    let mut steps = opening(&lobe, &integrand, format!("lobe {text} at L = N: θₕ = θ/2"));
+    let mut steps = opening(&lobe, &integrand, LobeAngle::HalfVector);
     steps.extend([step(
         "E",
         Expr::prod(vec![
@@ -209,7 +219,7 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             },
         ]),
         Rule::AzimuthIntegral,
-        "",
+        vec![],
     )]);
     let halved = integrand.half_angle();
     steps.push(step(
@@ -223,7 +233,7 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             },
         ]),
         Rule::HalfAngle,
-        "valid for 0 ≤ θ ≤ π",
+        vec![Fact::HalfAngleRange],
     ));
     let in_t = halved.substitute_cos()?;
     steps.push(step(
@@ -237,7 +247,9 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             },
         ]),
         Rule::Substitution,
-        "θ = 0 ↦ t = 1, θ = π/2 ↦ t = 0",
+        vec![Fact::Substitution {
+            bounds: vec![(Bound::Zero, Bound::One), (Bound::HalfPi, Bound::Zero)],
+        }],
     ));
     steps.push(step(
         "E",
@@ -250,7 +262,7 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             },
         ]),
         Rule::SwapBounds,
-        "",
+        vec![],
     ));
     let u = |e: Affine| t(Closed::int(1), &[(Atom::HalfOnePlusT, e)]);
     let g_prime = u(half_n.clone());
@@ -271,7 +283,12 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             "E",
             Expr::prod(vec![pi2.clone(), ibp]),
             Rule::IntegrationByParts,
-            format!("f = t, g′ = {g_prime}: f′ = 1, g = {g}"),
+            vec![Fact::ByParts {
+                f: f.clone(),
+                g_prime: g_prime.clone(),
+                f_prime: f.derivative()?,
+                g,
+            }],
         ));
         // Take the common constant 4/(n+2) out of the bracket and the integral.
         let (cb, bracket) = bracket_factored(&boundary, Bound::Zero, Bound::One);
@@ -288,7 +305,7 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
                 },
             ),
         ]);
-        steps.push(step("E", factored, Rule::FactorConstant, ""));
+        steps.push(step("E", factored, Rule::FactorConstant, vec![]));
         // The remaining integral by the power rule.
         let anti = rest_unit.antiderivative(&mut sides)?;
         let (ca, bracket2) = bracket_factored(&anti, Bound::Zero, Bound::One);
@@ -303,7 +320,10 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             "E",
             powered,
             Rule::PowerRule,
-            format!("∫ {rest_unit} dt = {anti}"),
+            vec![Fact::PowerRule {
+                f: rest_unit.clone(),
+                anti: anti.clone(),
+            }],
         ));
         // Brackets.
         let b1 = boundary
@@ -322,7 +342,7 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             Expr::c(front.clone()),
             Expr::minus(Expr::c(b1), Expr::prod(vec![Expr::c(ca), Expr::c(b2)])),
         ]);
-        steps.push(step("E", evaluated.clone(), Rule::EvaluateBrackets, ""));
+        steps.push(step("E", evaluated.clone(), Rule::EvaluateBrackets, vec![]));
         // The source note's common-denominator line, 8π((n+4) − 4 + 2^(−n/2))/((n+2)(n+4)).
         let aff = |k: i64| Expr::c(Closed::affine(&Affine::n().add_const(k)));
         let written = Expr::Quot(
@@ -336,7 +356,12 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             ])),
             Box::new(Expr::prod(vec![aff(2), aff(4)])),
         );
-        steps.push(step("E", written, Rule::Simplify, "common denominator"));
+        steps.push(step(
+            "E",
+            written,
+            Rule::Simplify,
+            vec![Fact::CommonDenominator],
+        ));
     } else {
         let anti = g_prime.antiderivative(&mut sides)?;
         let (ca, bracket) = bracket_factored(&anti, Bound::Zero, Bound::One);
@@ -344,7 +369,10 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             "E",
             Expr::prod(vec![Expr::c(two_pi().mul(&ca)), bracket]),
             Rule::PowerRule,
-            format!("∫ {g_prime} dt = {anti}"),
+            vec![Fact::PowerRule {
+                f: g_prime.clone(),
+                anti: anti.clone(),
+            }],
         ));
         let anti_unit = anti.scale(&ca.inv_monomial().expect("unit"));
         let b = anti_unit
@@ -354,7 +382,7 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
             "E",
             Expr::prod(vec![Expr::c(two_pi().mul(&ca)), Expr::c(b)]),
             Rule::EvaluateBrackets,
-            "",
+            vec![],
         ));
     }
     let e = steps
@@ -362,7 +390,12 @@ fn blinn_phong(with_cos: bool) -> Result<Vec<Step>, OutOfClass> {
         .expect("steps")
         .expr
         .eval_symbolic(&mut sides)?;
-    steps.push(step("E", canon_expr(&e), Rule::Simplify, "canonical form"));
+    steps.push(step(
+        "E",
+        canon_expr(&e),
+        Rule::Simplify,
+        vec![Fact::CanonicalForm],
+    ));
     steps.push(reciprocal(&e)?);
     Ok(steps)
 }

@@ -101,8 +101,11 @@ pub struct StepReport {
     pub expr: String,
     /// The rule.
     pub rule: Rule,
-    /// The rule's parameters.
+    /// The rule's parameters, as text.
     pub note: String,
+    /// The rule's parameters as typed values (a built-in step's; empty for a user's line).
+    #[serde(skip)]
+    pub facts: Vec<super::fact::Fact>,
     /// Side conditions, as text (`n ≠ −2, −4`).
     pub sides: String,
     /// Excluded exponents.
@@ -194,6 +197,7 @@ impl StepReport {
             expr,
             rule,
             note: note.to_string(),
+            facts: Vec::new(),
             sides: String::new(),
             excluded: Vec::new(),
             lower_bound: None,
@@ -388,7 +392,14 @@ pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainR
                     (Ok(()), Err(e)) => format!("not applicable: {e}"),
                 }
             }),
-            ..StepReport::blank(i + 1, &s.subject, s.expr.to_string(), s.rule, &s.note)
+            facts: s.facts.clone(),
+            ..StepReport::blank(
+                i + 1,
+                &s.subject,
+                s.expr.to_string(),
+                s.rule,
+                &super::fact::note(&s.facts),
+            )
         };
         let rhs = &vals[rhs_i];
         let Some(lhs_i) = lhs_i else {

@@ -8,6 +8,7 @@ pub mod check;
 pub mod deadline;
 pub mod document;
 pub mod domain;
+pub mod fact;
 pub mod file;
 pub mod latex_commands;
 pub mod lower;
@@ -91,8 +92,8 @@ pub struct Step {
     pub expr: Expr,
     /// The rule applied.
     pub rule: Rule,
-    /// The rule's parameters as the kernel used them, e.g. `f = t, g′ = ((1+t)/2)^(n/2)`.
-    pub note: String,
+    /// What the rule used, as the kernel used it (f and g′ of a by-parts step, …).
+    pub facts: Vec<fact::Fact>,
 }
 
 /// A derivation: the chain of steps for one lobe.

@@ -6,7 +6,7 @@
 //! (one `aligned` display) and, through the Markdown's formula map, as MathML.
 
 use super::math_box::{AlignedRow, MathBox, MathMap, Op, Prose, record};
-use super::typeset::{n_relation, note_prose, rule_formula, rule_prose, text_box};
+use super::typeset::{fact_prose, n_relation, rule_formula, rule_prose, text_box};
 use crate::derivation::Rule;
 use crate::derivation::check::{ChainReport, StepReport, Strength};
 
@@ -121,11 +121,11 @@ pub fn layout(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> Layo
         if let Some(f) = rule_formula(st.rule) {
             detail.push_math(f);
         }
-        if !st.note.is_empty() {
+        for f in &st.facts {
             if !detail.is_empty() {
                 detail.push_text(", ");
             }
-            detail.extend(note_prose(&st.note));
+            detail.extend(fact_prose(f));
         }
         if !detail.is_empty() {
             match st.rule {

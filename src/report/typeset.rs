@@ -155,9 +155,14 @@ fn slash(x: &Ast, y: &Ast, cx: Ctx) -> MathBox {
 }
 
 /// Whether a factor's LaTeX would run into the one before it (a digit after a digit, a number
-/// or a sign after a factor): then the product is written with `\cdot`.
-fn needs_dot(left: &str, right: &Ast, right_tex: &str) -> bool {
-    let l = left.chars().last();
+/// or a sign after a factor), or the product is of two capitals, which rendering texts use for
+/// unit vectors (`R \cdot V`, the cosine between them): then the product is written with `\cdot`.
+fn needs_dot(left: &Ast, left_tex: &str, right: &Ast, right_tex: &str) -> bool {
+    let capital = |a: &Ast| matches!(a, Ast::Var(v) if v.chars().count() == 1 && v.chars().all(|c| c.is_ascii_uppercase()));
+    if capital(left) && capital(right) {
+        return true;
+    }
+    let l = left_tex.chars().last();
     let r = right_tex.chars().next();
     matches!((l, r), (Some(a), Some(b)) if (a.is_ascii_digit() || a == '.') && (b.is_ascii_digit() || b == '.' || b == '-'))
         || matches!(right, Ast::Num(_) | Ast::Neg(_))
@@ -200,7 +205,7 @@ fn product(x: &Ast, y: &Ast, cx: Ctx) -> MathBox {
     let l = operand(x, 2);
     let r = operand(y, 3);
     let (lt, rt) = (math_box::latex(&l), math_box::latex(&r));
-    if needs_dot(&lt, y, &rt) {
+    if needs_dot(x, &lt, y, &rt) {
         return MathBox::Row(vec![l, MathBox::Op(Op::Dot), r]);
     }
     let function = ["\\cos", "\\sin", "\\ln", "\\exp", "\\int", "\\left[", "["]
@@ -649,6 +654,154 @@ pub fn rule_formula(rule: crate::derivation::Rule) -> Option<MathBox> {
         }
         _ => None,
     }
+}
+
+/// A formula the kernel printed (a fact's integrand, antiderivative, value), typeset in a sentence;
+/// words for the rare text the LaTeX reader cannot read back (none in the built-in derivations:
+/// tests/typeset_round_trip.rs asserts every fact of theirs is set as formulas).
+fn kernel_formula(text: &str) -> Inline {
+    match side_box(text) {
+        Some(b) => Inline::Math(b),
+        None => Inline::Text(text.to_string()),
+    }
+}
+
+/// `lhs op rhs`, both sides printed by the kernel.
+fn kernel_relation(lhs: &str, op: Op, rhs: &str) -> Inline {
+    match (side_box(lhs), side_box(rhs)) {
+        (Some(l), Some(r)) => Inline::Math(MathBox::Row(vec![l, MathBox::Op(op), r])),
+        _ => Inline::Text(format!("{lhs} {} {rhs}", op_text(op))),
+    }
+}
+
+fn op_text(op: Op) -> &'static str {
+    match op {
+        Op::Eq => "=",
+        Op::Defines => ":=",
+        Op::Gt => ">",
+        Op::MapsTo => "↦",
+        _ => "?",
+    }
+}
+
+/// A built-in step's fact as prose: its words from the fact's kind, its formulas typeset from the
+/// kernel's values — nothing is guessed from a sentence.
+///
+/// ```
+/// use brdfnorm::derivation::fact::Fact;
+/// use brdfnorm::report::typeset::fact_prose;
+/// use brdfnorm::symbolic::{Affine, Bound};
+/// let v = Fact::CosVanishes { exponent: Affine::n().add_const(1) };
+/// assert_eq!(fact_prose(&v).latex(), "$\\cos^{n + 1}(\\pi/2) = 0$ for $n + 1 > 0$");
+/// let s = Fact::Substitution { bounds: vec![(Bound::Zero, Bound::One)] };
+/// assert_eq!(fact_prose(&s).latex(), "$\\theta = 0 \\mapsto t = 1$");
+/// ```
+pub fn fact_prose(fact: &crate::derivation::fact::Fact) -> Prose {
+    use crate::derivation::fact::{Fact, LobeAngle};
+    let mut p = Prose::default();
+    let push = |p: &mut Prose, i: Inline| {
+        match i {
+            Inline::Text(t) => p.push_text(&t),
+            Inline::Math(m) => p.push_math(m),
+        };
+    };
+    match fact {
+        Fact::Lobe { lobe, angle } => {
+            p.push_text("lobe ");
+            push(&mut p, kernel_formula(&lobe.to_string()));
+            p.push_text(" at ");
+            push(&mut p, kernel_relation("L", Op::Eq, "N"));
+            match angle {
+                LobeAngle::Mirror => {
+                    p.push_text(" (");
+                    push(&mut p, kernel_relation("R", Op::Eq, "N"));
+                    p.push_text(", ");
+                    push(&mut p, kernel_relation("R·V", Op::Eq, "cos θ"));
+                    p.push_text(")");
+                }
+                LobeAngle::HalfVector => {
+                    p.push_text(": ");
+                    push(&mut p, kernel_relation("θₕ", Op::Eq, "θ/2"));
+                }
+            }
+        }
+        Fact::Names { name, value } => {
+            push(
+                &mut p,
+                kernel_relation(name, Op::Defines, &value.to_string()),
+            );
+        }
+        Fact::ByParts {
+            f,
+            g_prime,
+            f_prime,
+            g,
+        } => {
+            push(&mut p, kernel_relation("f", Op::Eq, &f.to_string()));
+            p.push_text(", ");
+            push(&mut p, kernel_relation("g′", Op::Eq, &g_prime.to_string()));
+            p.push_text(": ");
+            push(&mut p, kernel_relation("f′", Op::Eq, &f_prime.to_string()));
+            p.push_text(", ");
+            push(&mut p, kernel_relation("g", Op::Eq, &g.to_string()));
+        }
+        Fact::CosVanishes { exponent } => {
+            let e = exponent.to_string();
+            push(
+                &mut p,
+                kernel_relation(&format!("cos(π/2)^({e})"), Op::Eq, "0"),
+            );
+            p.push_text(" for ");
+            push(&mut p, kernel_relation(&e, Op::Gt, "0"));
+        }
+        Fact::Reappears { name } => {
+            push(&mut p, kernel_formula(name));
+            p.push_text(" appears on both sides");
+        }
+        Fact::Substitutes { subject, value } => {
+            push(&mut p, kernel_relation(subject, Op::Eq, &value.to_string()));
+        }
+        Fact::HalfAngleRange => {
+            p.push_text("valid for ");
+            if let Some(range) = relation_box("0 ≤ θ ≤ π") {
+                p.push_math(range);
+            }
+        }
+        Fact::Substitution { bounds } => {
+            for (k, (from, to)) in bounds.iter().enumerate() {
+                if k > 0 {
+                    p.push_text(", ");
+                }
+                let (Some(a), Some(b)) = (side_box(from.text()), side_box(to.text())) else {
+                    p.push_text(&format!("θ = {} ↦ t = {}", from.text(), to.text()));
+                    continue;
+                };
+                p.push_math(MathBox::Row(vec![
+                    theta(),
+                    MathBox::Op(Op::Eq),
+                    a,
+                    MathBox::Op(Op::MapsTo),
+                    MathBox::letter("t"),
+                    MathBox::Op(Op::Eq),
+                    b,
+                ]));
+            }
+        }
+        Fact::PowerRule { f, anti } => {
+            let var = f.var().symbol();
+            push(
+                &mut p,
+                kernel_relation(&format!("∫ {f} d{var}"), Op::Eq, &anti.to_string()),
+            );
+        }
+        Fact::CommonDenominator => {
+            p.push_text("common denominator");
+        }
+        Fact::CanonicalForm => {
+            p.push_text("canonical form");
+        }
+    }
+    p
 }
 
 /// A step's note (`f = t, g′ = ((1+t)/2)^(n/2)`, `valid for 0 ≤ θ ≤ π`) as prose: each comma-,
