@@ -283,7 +283,7 @@ fn lobe_page(
             s,
             "### ${}$\n\n{}.\n",
             record(&formula, &mut math),
-            super::typeset::note_prose(a.source).markdown(&mut math)
+            super::studies::origin_prose(a.source).markdown(&mut math)
         );
         let mut extreme = |e: Option<&approximations::Extreme>, what: &str, sign: f64| {
             let mut p = Prose::default();
@@ -829,7 +829,7 @@ pub fn latex_document() -> Result<Vec<super::bundle::File>> {
                 s,
                 "\\item ${}$ ({}): {over}; {under}.",
                 super::math_box::latex(&super::typeset::text_box_inline(a.formula)),
-                super::typeset::note_prose(a.source).latex()
+                super::studies::origin_prose(a.source).latex()
             );
         }
         s.push_str("\\end{itemize}\n");

@@ -4,10 +4,11 @@
 
 use std::fmt::Write as _;
 
+use super::math_box::Prose;
 use crate::albedo::Row as AlbedoRow;
 use crate::albedo::maximum::{STEP_DEG, Verdict};
 use crate::lobe::Lobe;
-use crate::study::approximations::Analysis;
+use crate::study::approximations::{Analysis, Origin};
 use crate::study::speed_accuracy::Point;
 use crate::study::stability::{RANGES, Row, Sample};
 
@@ -104,12 +105,86 @@ pub fn table_percent(e: &crate::study::approximations::Entry) -> String {
     resolved_percent(e.rel, e.resolved)
 }
 
+/// Where an approximation comes from, in words and formulas (`true` marks a formula, in the
+/// notation the LaTeX reader reads).
+fn origin_pieces(o: Origin) -> Vec<(bool, String)> {
+    let words = |w: &str| (false, w.to_string());
+    let lobe = |l: Lobe| match l {
+        Lobe::Phong => "the original Phong lobe",
+        Lobe::PhongBrdf => "the modified (BRDF) Phong lobe",
+        Lobe::BlinnPhongBrdf => "the Blinn-Phong BRDF lobe",
+        Lobe::BlinnPhong => "the Blinn-Phong lobe without the cosine",
+    };
+    match o {
+        Origin::QuotedInEngines => vec![words(
+            "the Blinn-Phong BRDF normalization quoted in real-time rendering texts and engines",
+        )],
+        Origin::LeadingTerm => vec![
+            words("the leading term alone (the factor of the lobe without the cosine, large "),
+            (true, "n".into()),
+            words(")"),
+        ],
+        Origin::Asymptotic => vec![
+            words("the large-n asymptotic form of the exact factor, its error of the order of "),
+            (true, "2^(-n/2)".into()),
+        ],
+        Origin::WithoutExponentialTerm => vec![
+            words("the exact factor without its term "),
+            (true, "2^(-(n+2)/2)".into()),
+        ],
+        Origin::OtherLobe {
+            from,
+            approximation,
+        } => vec![words(&format!(
+            "the {} of {}, applied to this lobe",
+            if approximation {
+                "usual approximation"
+            } else {
+                "exact factor"
+            },
+            lobe(from)
+        ))],
+    }
+}
+
+/// Where an approximation comes from, as plain text.
+///
+/// ```
+/// use brdfnorm::report::studies::origin_text;
+/// use brdfnorm::study::approximations::Origin;
+/// assert_eq!(
+///     origin_text(Origin::WithoutExponentialTerm),
+///     "the exact factor without its term 2^(-(n+2)/2)"
+/// );
+/// ```
+pub fn origin_text(o: Origin) -> String {
+    origin_pieces(o).into_iter().map(|(_, t)| t).collect()
+}
+
+/// Where an approximation comes from, as prose with its formulas typeset.
+pub fn origin_prose(o: Origin) -> Prose {
+    let mut p = Prose::default();
+    for (math, t) in origin_pieces(o) {
+        if math {
+            p.push_math(super::typeset::text_box_inline(&t));
+        } else {
+            p.push_text(&t);
+        }
+    }
+    p
+}
+
 /// The approximation error table as text.
 pub fn approximations_text(analyses: &[Analysis]) -> String {
     let mut s = String::new();
     for an in analyses {
         let a = &an.approximation;
-        s.push_str(&format!("{} ≈ {} — {}\n", a.lobe, a.formula, a.source));
+        s.push_str(&format!(
+            "{} ≈ {} — {}\n",
+            a.lobe,
+            a.formula,
+            origin_text(a.source)
+        ));
         match &an.over {
             Some(e) => s.push_str(&format!(
                 "  overestimates (energy gain): at most {} at n = {}\n",

@@ -25,6 +25,29 @@ const P: u32 = 200;
 /// |r| below this is the 200-bit evaluation's rounding, not an error of the approximation.
 pub const EXACT_BELOW: f64 = 1e-55;
 
+/// Where an approximation comes from: a typed value, worded by the report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Origin {
+    /// The Blinn–Phong BRDF normalization quoted in real-time rendering texts and engines.
+    QuotedInEngines,
+    /// The leading term of the exact factor alone: the lobe's factor without the cosine, for
+    /// large n.
+    LeadingTerm,
+    /// The large-n asymptotic form of the exact factor, whose error is of the order of 2^(−n/2).
+    Asymptotic,
+    /// The exact factor without its exponentially small term 2^(−(n+2)/2).
+    WithoutExponentialTerm,
+    /// The factor (or, with `approximation`, the approximation) of the lobe `from`, applied to
+    /// this one.
+    OtherLobe {
+        /// The lobe whose factor it is.
+        from: Lobe,
+        /// Whether it is that lobe's approximation rather than its exact factor.
+        approximation: bool,
+    },
+}
+
 /// An approximation of F(n) for one lobe.
 #[derive(Clone, Debug, Serialize)]
 pub struct Approximation {
@@ -33,7 +56,7 @@ pub struct Approximation {
     /// The formula.
     pub formula: &'static str,
     /// Where it comes from or why it is used.
-    pub source: &'static str,
+    pub source: Origin,
     /// The smallest n it is analysed from.
     pub from: f64,
     #[serde(skip)]
@@ -66,21 +89,21 @@ pub fn for_lobe(lobe: Lobe) -> Vec<Approximation> {
         Lobe::BlinnPhongBrdf => vec![
             a(
                 "(n+8)/(8π)",
-                "the Blinn-Phong BRDF normalization quoted in real-time rendering texts and engines",
+                Origin::QuotedInEngines,
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 8u32)),
                 |n| Rational::from(n + 8u32) / 8u32,
             ),
             a(
                 "(n+2)/(8π)",
-                "the leading term alone (the factor of the lobe without the cosine, large n)",
+                Origin::LeadingTerm,
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 2u32)),
                 |n| Rational::from(n + 2u32) / 8u32,
             ),
             a(
                 "(n+6+8/n)/(8π)",
-                "the large-n asymptotic form of the exact factor, its error of the order of 2^(−n/2)",
+                Origin::Asymptotic,
                 1.0,
                 |n| over_8pi(Float::with_val(P, n + 6u32) + Float::with_val(P, 8u32 / n)),
                 |n| (Rational::from(n + 6u32) + Rational::from(8u32 / n)) / 8u32,
@@ -89,14 +112,17 @@ pub fn for_lobe(lobe: Lobe) -> Vec<Approximation> {
         Lobe::BlinnPhong => vec![
             a(
                 "(n+2)/(8π)",
-                "the exact factor without its term 2^(−(n+2)/2)",
+                Origin::WithoutExponentialTerm,
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 2u32)),
                 |n| Rational::from(n + 2u32) / 8u32,
             ),
             a(
                 "(n+8)/(8π)",
-                "the BRDF approximation applied to the lobe without the cosine",
+                Origin::OtherLobe {
+                    from: Lobe::BlinnPhongBrdf,
+                    approximation: true,
+                },
                 0.0,
                 |n| over_8pi(Float::with_val(P, n + 8u32)),
                 |n| Rational::from(n + 8u32) / 8u32,
@@ -104,14 +130,20 @@ pub fn for_lobe(lobe: Lobe) -> Vec<Approximation> {
         ],
         Lobe::Phong => vec![a(
             "(n+2)/(2π)",
-            "the modified (BRDF) Phong factor applied to the original lobe",
+            Origin::OtherLobe {
+                from: Lobe::PhongBrdf,
+                approximation: false,
+            },
             0.0,
             |n| over_2pi(Float::with_val(P, n + 2u32)),
             |n| Rational::from(n + 2u32) / 2u32,
         )],
         Lobe::PhongBrdf => vec![a(
             "(n+1)/(2π)",
-            "the original Phong factor applied to the BRDF lobe",
+            Origin::OtherLobe {
+                from: Lobe::Phong,
+                approximation: false,
+            },
             0.0,
             |n| over_2pi(Float::with_val(P, n + 1u32)),
             |n| Rational::from(n + 1u32) / 2u32,
