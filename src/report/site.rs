@@ -597,7 +597,9 @@ const NAV: [(&str, &str); 9] = [
 /// Light and dark themes from the reader's setting, print without the navigation, tables that
 /// stay readable when wide. No script, no web font, nothing fetched. At phone width an aligned
 /// display reflows: each row's `lhs = rhs` on its own line and the rule below it, since three
-/// columns do not fit.
+/// columns do not fit; a paragraph whose inline formula is wider than the screen scrolls (MathML
+/// does not break a formula across lines, and an inline formula boxed to scroll alone would lose
+/// its baseline).
 const CSS: &str = "\
 :root{--fg:#1d1d1f;--bg:#fdfdfb;--muted:#5b5b60;--rule:#c9c9cc;--zebra:#f3f3f0;--code:#efefec;--link:#1a5fb4}\
 @media (prefers-color-scheme:dark){:root{--fg:#e6e6e3;--bg:#18181a;--muted:#a2a2a8;--rule:#45454a;--zebra:#222226;--code:#2a2a2e;--link:#8ab4f8}\
@@ -613,7 +615,7 @@ th{border-bottom:2px solid var(--fg);text-align:left}td,th{padding:.3em .7em;ver
 tr:nth-child(even) td{background:var(--zebra)}td{border-bottom:1px solid var(--rule)}\
 code,pre{background:var(--code);font-size:.92em}pre{padding:.6em;overflow-x:auto}img{max-width:100%}math{font-size:1.08em}\
 .display{overflow-x:auto;margin:1em 0}.display math{font-size:1em}\
-@media (max-width:40em){body{padding:0 .6em 2em}.display math{font-size:.85em}\
+@media (max-width:40em){body{padding:0 .6em 2em}.display math{font-size:.85em}p{overflow-x:auto}\
 .display mtable,.display mtr{display:block}.display mtd{display:inline-block;text-align:left!important}\
 .display mtd:nth-child(3){display:block;padding-left:1.5em;font-size:.85em;margin-bottom:.8ex;white-space:nowrap}}\
 @media print{nav.site,nav.toc{display:none}.display{overflow:visible}.display math{font-size:.8em}body{max-width:none;background:#fff;color:#000}a{color:#000}img{filter:none}tr:nth-child(even) td{background:#f2f2f2}}";
