@@ -360,3 +360,26 @@ fn replace_const(e: &mut Expr, from: &Closed, to: &Closed) {
         _ => {}
     }
 }
+
+/// The index's one-line verdict agrees with the chain's domain: Phong's steps are proved under
+/// different conditions (n > −1 for the integrals, n ≠ −1 for F = 1/E), which together say
+/// "proved for n > −1" — never "not every step proved symbolically" (a contradiction the lobe
+/// page, which says every step was proved, once had with the index).
+#[test]
+fn the_index_summary_states_the_chains_domain() {
+    use brdfnorm::report::derivation_layout::summary;
+    let expect = [
+        (Lobe::Phong, "proved for $n > -1$"),
+        (Lobe::PhongBrdf, "proved for $n > -2$"),
+        (Lobe::BlinnPhongBrdf, "proved for $n \\ne -2, -4$"),
+        (Lobe::BlinnPhong, "proved for $n \\ne -2$"),
+    ];
+    for (lobe, text) in expect {
+        let r = check(&derivation(lobe).unwrap(), &CheckConfig::symbolic_only(), None);
+        assert_eq!(summary(&r).latex(), text, "{lobe}");
+    }
+    // A chain with a step proved only exactly is not summarized as proved.
+    let mut r = check(&derivation(Lobe::Phong).unwrap(), &cfg(), None);
+    r.steps[2].strength = Strength::Exact;
+    assert_eq!(summary(&r).latex(), "not every step proved symbolically");
+}

@@ -271,12 +271,28 @@ impl ChainReport {
         if let Some(k) = self.first_failure {
             return format!("FAILED at step {k}");
         }
-        if self
-            .steps
-            .iter()
-            .any(|s| s.strength != Strength::Symbolic && s.strength != Strength::Unchecked)
-        {
+        let Some((lb, ex)) = self.symbolic_domain() else {
             return "not all steps symbolic".into();
+        };
+        let domain = lb.map_or("all n".to_string(), |l| format!("all n > {l}"));
+        if ex.is_empty() {
+            domain
+        } else {
+            format!("{domain} except {}", ex.join(", "))
+        }
+    }
+
+    /// Where the whole chain is proved, when every checked step is proved symbolically: the
+    /// convergence bound L of "n > L" (if any) and the excluded exponents above it. A step
+    /// excluding n = −1 inside a chain that holds for n > −1 excludes nothing more.
+    pub fn symbolic_domain(&self) -> Option<(Option<String>, Vec<String>)> {
+        if self.first_failure.is_some()
+            || self
+                .steps
+                .iter()
+                .any(|s| s.strength != Strength::Symbolic && s.strength != Strength::Unchecked)
+        {
+            return None;
         }
         let mut ex: Vec<String> = self.steps.iter().flat_map(|s| s.excluded.clone()).collect();
         ex.sort();
@@ -291,12 +307,7 @@ impl ChainReport {
         if let Some(l) = lb.as_deref().and_then(parse) {
             ex.retain(|x| parse(x).is_some_and(|v| v > l));
         }
-        let domain = lb.map_or("all n".to_string(), |l| format!("all n > {l}"));
-        if ex.is_empty() {
-            domain
-        } else {
-            format!("{domain} except {}", ex.join(", "))
-        }
+        Some((lb, ex))
     }
 }
 

@@ -53,21 +53,7 @@ fn false_mark() -> Prose {
 
 /// The conditions a step was proved under: `n > −1`, `n ≠ −2, −4`, or all n.
 fn conditions(st: &StepReport) -> Prose {
-    let mut p = Prose::default();
-    if let Some(l) = &st.lower_bound {
-        p.push_math(n_relation(Op::Gt, &[l]));
-    }
-    if !st.excluded.is_empty() {
-        if !p.is_empty() {
-            p.push_text(" and ");
-        }
-        p.push_math(n_relation(Op::Ne, &st.excluded));
-    }
-    if p.is_empty() {
-        p.push_text("all ");
-        p.push_math(n());
-    }
-    p
+    domain_prose(st.lower_bound.as_deref(), &st.excluded)
 }
 
 /// How a step was verified, as the certificate compares them.
@@ -143,7 +129,7 @@ pub fn layout(r: &ChainReport, exact_range: (i64, i64), at: Option<i64>) -> Layo
                         details.push_text(". ");
                     }
                     // A detail starts its clause: "By parts: …".
-                    details.extend(capitalized(&rule_prose(st.rule)));
+                    details.extend(rule_prose(st.rule).capitalized());
                     details.push_text(": ");
                     details.extend(detail);
                 }
@@ -196,25 +182,38 @@ pub fn summary(r: &ChainReport) -> Prose {
     if let Some(k) = r.first_failure {
         return Prose::text(&format!("false at step {k}"));
     }
-    let verified: Vec<&StepReport> = r
-        .steps
-        .iter()
-        .filter(|s| s.strength != Strength::Unchecked)
-        .collect();
-    let kinds: Vec<(Strength, Prose, bool)> = verified.iter().map(|s| kind(s)).collect();
-    match kinds.first() {
-        Some((Strength::Symbolic, conds, _))
-            if kinds
-                .iter()
-                .all(|(st, c, _)| *st == Strength::Symbolic && c == conds) =>
-        {
+    if r.steps.iter().all(|s| s.strength == Strength::Unchecked) {
+        return Prose::text("no step to verify");
+    }
+    // Steps proved under different conditions (n > −1 for the integrals, n ≠ −1 for F = 1/E)
+    // prove the chain where all of them hold.
+    match r.symbolic_domain() {
+        Some((lb, ex)) => {
             let mut p = Prose::text("proved for ");
-            p.extend(conds.clone());
+            p.extend(domain_prose(lb.as_deref(), &ex));
             p
         }
-        Some(_) => Prose::text("not every step proved symbolically"),
-        None => Prose::text("no step to verify"),
+        None => Prose::text("not every step proved symbolically"),
     }
+}
+
+/// `n > L and n ≠ …`, or all n.
+fn domain_prose(lower_bound: Option<&str>, excluded: &[String]) -> Prose {
+    let mut p = Prose::default();
+    if let Some(l) = lower_bound {
+        p.push_math(n_relation(Op::Gt, &[l]));
+    }
+    if !excluded.is_empty() {
+        if !p.is_empty() {
+            p.push_text(" and ");
+        }
+        p.push_math(n_relation(Op::Ne, excluded));
+    }
+    if p.is_empty() {
+        p.push_text("all ");
+        p.push_math(n());
+    }
+    p
 }
 
 /// The sentence that states what was verified, for the whole chain.
@@ -263,9 +262,11 @@ fn certificate(
     }
     let exact = verified.iter().map(|s| s.exact_checked).max().unwrap_or(0);
     if exact > 0 {
+        // Every integer of the range is checked, those where a side is undefined only where
+        // both are (said below): the count is the range's.
         let (a, b) = exact_range;
         p.push_text("checked exactly at ");
-        p.push_text(&format!("the {exact} integers "));
+        p.push_text(&format!("the {} integers ", b - a + 1));
         p.push_math(MathBox::Row(vec![
             super::typeset::text_box_inline(&a.to_string()),
             MathBox::Op(Op::Le),
@@ -304,7 +305,7 @@ fn certificate(
 pub fn latex(l: &Layout) -> String {
     let mut s = String::new();
     if !l.lead.is_empty() {
-        s.push_str(&capitalized(&l.lead).latex());
+        s.push_str(&l.lead.capitalized().latex());
         s.push_str(".\n");
     }
     s.push_str("\\begin{align*}\n");
@@ -340,7 +341,7 @@ pub fn latex(l: &Layout) -> String {
 pub fn markdown(l: &Layout, math: &mut MathMap) -> String {
     let mut s = String::new();
     if !l.lead.is_empty() {
-        s.push_str(&capitalized(&l.lead).markdown(math));
+        s.push_str(&l.lead.capitalized().markdown(math));
         s.push_str(".\n\n");
     }
     let display = MathBox::Aligned(l.rows.clone());
@@ -352,16 +353,4 @@ pub fn markdown(l: &Layout, math: &mut MathMap) -> String {
         }
     }
     s
-}
-
-/// The prose with its first word capitalized (a sentence's start).
-fn capitalized(p: &Prose) -> Prose {
-    let mut p = p.clone();
-    if let Some(super::math_box::Inline::Text(t)) = p.0.first_mut() {
-        let mut c = t.chars();
-        if let Some(f) = c.next() {
-            *t = f.to_uppercase().collect::<String>() + c.as_str();
-        }
-    }
-    p
 }

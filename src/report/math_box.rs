@@ -124,6 +124,23 @@ impl Prose {
         Prose(vec![Inline::Text(s.into())])
     }
 
+    /// The prose with its first word capitalized, to start a sentence.
+    ///
+    /// ```
+    /// use brdfnorm::report::math_box::Prose;
+    /// assert_eq!(Prose::text("by parts").capitalized().latex(), "By parts");
+    /// ```
+    pub fn capitalized(&self) -> Prose {
+        let mut p = self.clone();
+        if let Some(Inline::Text(t)) = p.0.first_mut() {
+            let mut c = t.chars();
+            if let Some(f) = c.next() {
+                *t = f.to_uppercase().collect::<String>() + c.as_str();
+            }
+        }
+        p
+    }
+
     /// Appends words.
     pub fn push_text(&mut self, s: &str) -> &mut Prose {
         match self.0.last_mut() {

@@ -283,7 +283,9 @@ fn lobe_page(
             s,
             "### ${}$\n\n{}.\n",
             record(&formula, &mut math),
-            super::studies::origin_prose(a.source).markdown(&mut math)
+            super::studies::origin_prose(a.source)
+                .capitalized()
+                .markdown(&mut math)
         );
         let mut extreme = |e: Option<&approximations::Extreme>, what: &str, sign: f64| {
             let mut p = Prose::default();
@@ -607,14 +609,14 @@ img{filter:invert(.88) hue-rotate(180deg)}}\
 body{color:var(--fg);background:var(--bg);font-family:Georgia,'DejaVu Serif',serif;max-width:60em;margin:0 auto;padding:0 1.2em 3em;line-height:1.5}\
 a{color:var(--link)}h1,h2,h3{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;line-height:1.25}\
 nav.site{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;font-size:.9em;padding:.6em 0;border-bottom:1px solid var(--rule);margin-bottom:1.5em}\
-nav.site a{margin-right:1em;text-decoration:none}nav.site a.here{font-weight:bold;color:var(--fg)}\
+nav.site a{margin-right:1em;text-decoration:none;white-space:nowrap}nav.site a.here{font-weight:bold;color:var(--fg)}\
 nav.toc{font-size:.92em;border-left:3px solid var(--rule);padding:.2em 1em;margin:1em 0 2em}\
 nav.toc ul{margin:.3em 0;padding-left:1.2em}nav.toc li{margin:.1em 0}\
 .table{overflow-x:auto}table{border-collapse:collapse;margin:1em 0;font-size:.95em}\
 th{border-bottom:2px solid var(--fg);text-align:left}td,th{padding:.3em .7em;vertical-align:top}\
 tr:nth-child(even) td{background:var(--zebra)}td{border-bottom:1px solid var(--rule)}\
 code,pre{background:var(--code);font-size:.92em}pre{padding:.6em;overflow-x:auto}img{max-width:100%}math{font-size:1.08em}\
-.display{overflow-x:auto;margin:1em 0}.display math{font-size:1em}\
+.display{overflow-x:auto;overflow-y:hidden;margin:1em 0}.display math{font-size:1em}\
 @media (max-width:40em){body{padding:0 .6em 2em}.display math{font-size:.85em}p{overflow-x:auto}\
 .display mtable,.display mtr{display:block}.display mtd{display:inline-block;text-align:left!important}\
 .display mtd:nth-child(3){display:block;padding-left:1.5em;font-size:.85em;margin-bottom:.8ex;white-space:nowrap}}\

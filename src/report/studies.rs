@@ -19,15 +19,18 @@ use crate::study::stability::{RANGES, Row, Sample};
 /// ```
 /// use brdfnorm::report::studies::percent;
 /// assert_eq!(percent(0.0707107, 4), "+7.071%");
-/// assert_eq!(percent(-0.5, 4), "-50.00%");
+/// assert_eq!(percent(-0.5, 4), "−50.00%");
 /// assert_eq!(percent(4.7642e-7, 2), "+4.8·10⁻⁵%");
 /// assert_eq!(percent(0.0, 4), "0%");
 /// ```
 pub fn percent(r: f64, sig: usize) -> String {
     match percent_parts(r, sig) {
         None => "0%".into(),
-        Some(Percent::Positional(v)) => format!("{v}%"),
-        Some(Percent::Scientific(m, e)) => format!("{m}·10{}%", superscript(e)),
+        // A minus sign, not a hyphen, as every other number of the reports.
+        Some(Percent::Positional(v)) => format!("{}%", v.replacen('-', "−", 1)),
+        Some(Percent::Scientific(m, e)) => {
+            format!("{}·10{}%", m.replacen('-', "−", 1), superscript(e))
+        }
     }
 }
 
