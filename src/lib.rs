@@ -74,6 +74,7 @@
 #![warn(missing_docs)]
 
 pub mod albedo;
+pub mod certificate;
 pub mod derivation;
 pub mod error;
 pub mod exact;

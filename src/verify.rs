@@ -120,6 +120,11 @@ pub struct LobeReport {
     pub failures: Vec<Failure>,
     /// The symbolic verdict on the lobe's derivation: `all n except −2, −4`, `all n > −1`.
     pub symbolic: String,
+    /// The derivation's certificate re-verified by the independent checker
+    /// ([`crate::certificate`]): `accepted: 7 steps, 9 facts`, or why it was rejected.
+    pub certificate: String,
+    /// Whether the checker accepted every step of the certificate.
+    pub certified: bool,
     /// Wall time for this lobe, seconds (not part of any golden output).
     pub seconds: f64,
 }
@@ -138,15 +143,20 @@ pub struct Report {
 impl Report {
     /// Whether every check passed.
     pub fn passed(&self) -> bool {
-        self.lobes.iter().all(|l| l.failures.is_empty())
+        self.lobes
+            .iter()
+            .all(|l| l.failures.is_empty() && l.certified)
     }
     /// Total checks run.
     pub fn checks(&self) -> u64 {
         self.lobes.iter().map(|l| l.checks).sum()
     }
-    /// Total failures.
+    /// Total failures: failed checks, and derivations whose certificate was not accepted.
     pub fn failed(&self) -> u64 {
-        self.lobes.iter().map(|l| l.failures.len() as u64).sum()
+        self.lobes
+            .iter()
+            .map(|l| l.failures.len() as u64 + u64::from(!l.certified))
+            .sum()
     }
 }
 
@@ -192,9 +202,12 @@ pub fn run_with(
                 checks: 0,
                 passed: 0,
                 failures: Vec::new(),
-                symbolic: symbolic_verdict(lobe),
+                symbolic: String::new(),
+                certificate: String::new(),
+                certified: false,
                 seconds: 0.0,
             };
+            (rep.symbolic, rep.certificate, rep.certified) = symbolic_verdict(lobe);
             for o in outcomes {
                 rep.skipped += u64::from(o.skipped);
                 rep.checks += o.checks;
@@ -212,11 +225,28 @@ pub fn run_with(
     }
 }
 
-/// The derivation of `lobe`, checked symbolically (cheap: canonical forms only).
-pub fn symbolic_verdict(lobe: Lobe) -> String {
+/// The derivation of `lobe`, checked symbolically (cheap: canonical forms only), and its
+/// certificate re-verified by the independent checker: the verdict, the checker's, and whether
+/// the checker accepted every step without leaving one uncertified.
+pub fn symbolic_verdict(lobe: Lobe) -> (String, String, bool) {
     match builtin::derivation(lobe) {
-        Ok(d) => check::check(&d, &check::CheckConfig::symbolic_only(), None).symbolic_summary(),
-        Err(e) => format!("not derived: {e}: {}", e.source),
+        Ok(d) => {
+            let r = check::check(&d, &check::CheckConfig::symbolic_only(), None);
+            let (text, ok) = match crate::certificate::check(&check::certificate(&d, &r)) {
+                Ok(a) if a.uncertified == 0 => (
+                    format!("accepted: {} steps, {} facts", a.steps, a.facts),
+                    true,
+                ),
+                Ok(a) => (format!("{} steps not carried", a.uncertified), false),
+                Err(e) => (format!("rejected: {e}"), false),
+            };
+            (r.symbolic_summary(), text, ok)
+        }
+        Err(e) => (
+            format!("not derived: {e}: {}", e.source),
+            String::new(),
+            false,
+        ),
     }
 }
 

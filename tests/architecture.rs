@@ -10,7 +10,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 /// Bottom to top, as docs/architecture.md draws them.
-const LAYERS: [&str; 10] = [
+const LAYERS: [&str; 11] = [
+    "certificate",
     "exact",
     "numeric",
     "symbolic",
@@ -252,4 +253,52 @@ fn no_two_sibling_files_import_each_other_in_a_loop() {
         }
     }
     assert!(loops.is_empty(), "import loops:\n{}", loops.join("\n"));
+}
+
+/// The certificate checker stands alone: it imports no other module of the crate (not the
+/// kernel, not the derivations, not even the exact layer) and no crate beyond the integers and
+/// rationals it computes with, serde for its format and thiserror for its error — and stays small.
+#[test]
+fn the_certificate_checker_imports_nothing_of_the_kernel() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/certificate");
+    let mut files = Vec::new();
+    rust_files(&dir, &mut files);
+    assert!(files.len() >= 4, "{files:?}");
+    let allowed = [
+        "std",
+        "num_bigint",
+        "num_rational",
+        "num_traits",
+        "serde",
+        "thiserror",
+        "super",
+        "self",
+    ];
+    let mut lines = 0;
+    for f in &files {
+        let text = code(&std::fs::read_to_string(f).unwrap());
+        // Lines of code: comments (the format's documentation) and blank lines not counted.
+        lines += text.lines().filter(|l| !l.trim().is_empty()).count();
+        let crate_paths = after(&text, "crate::");
+        assert!(
+            crate_paths.is_empty(),
+            "{} imports crate::{crate_paths:?}",
+            f.display()
+        );
+        for l in text
+            .lines()
+            .map(str::trim)
+            .filter(|l| l.starts_with("use "))
+        {
+            let root = l["use ".len()..]
+                .split([':', ';', ' ', '{'])
+                .next()
+                .unwrap_or("");
+            assert!(allowed.contains(&root), "{}: {l}", f.display());
+        }
+    }
+    assert!(
+        lines < 1000,
+        "the checker has grown to {lines} lines of code"
+    );
 }

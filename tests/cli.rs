@@ -299,12 +299,13 @@ fn verify_shows_the_symbolic_verdict() {
     let out = stdout(&o);
     assert!(
         out.lines()
-            .any(|l| l.starts_with("blinn-phong-brdf") && l.ends_with("all n except −2, −4")),
+            .any(|l| l.starts_with("blinn-phong-brdf")
+                && l.ends_with("all n except −2, −4, certified")),
         "{out}"
     );
     assert!(
         out.lines()
-            .any(|l| l.starts_with("phong ") && l.ends_with("all n > −1")),
+            .any(|l| l.starts_with("phong ") && l.ends_with("all n > −1, certified")),
         "{out}"
     );
 }
@@ -830,4 +831,56 @@ fn json_documents_name_the_lobe_and_the_exponent_both_ways() {
     assert_eq!(ns, ["0", "3/10", "3/5", "9/10"]);
     assert_eq!(rows[3]["n_value"], 0.9);
     assert!(rows.iter().all(|r| r["lobe"] == "phong"));
+}
+
+/// `derive --certificate` writes a certificate that `certify` accepts; the same file with one
+/// fact corrupted is rejected (exit 1, the step named), and a file that is no certificate is bad
+/// input (exit 2, one `brdfnorm:` line), while the other files are still checked.
+#[test]
+fn derive_writes_a_certificate_that_certify_accepts_and_a_corrupted_one_it_rejects() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = dir.path().join("phong.json");
+    let o = brdfnorm(&["derive", "phong", "--certificate", good.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let o = brdfnorm(&["certify", good.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("accepted: 7 steps"), "{}", stdout(&o));
+    // Phong's factor (n + 1)/(2π) = (1/2 + n/2)/π claimed as (n + 2)/(2π) = (1 + n/2)/π.
+    let text = std::fs::read_to_string(&good).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut v = v;
+    let last = v["steps"].as_array_mut().unwrap().last_mut().unwrap();
+    let step = last["step"].as_u64().unwrap();
+    let rhs = serde_json::to_string(&last["rhs"]).unwrap();
+    assert!(rhs.contains(r#"["1/2","1/2"]"#), "{rhs}");
+    last["rhs"] =
+        serde_json::from_str(&rhs.replacen(r#"["1/2","1/2"]"#, r#"["1","1/2"]"#, 1)).unwrap();
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, serde_json::to_string(&v).unwrap()).unwrap();
+    let o = brdfnorm(&["certify", bad.to_str().unwrap(), "--json"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r[0]["accepted"], false);
+    assert_eq!(r[0]["step"].as_u64(), Some(step));
+    let junk = dir.path().join("junk.json");
+    std::fs::write(&junk, "{\"format\": \"something else\"}").unwrap();
+    let o = brdfnorm(&["certify", junk.to_str().unwrap(), good.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.starts_with("brdfnorm: ") && err.contains("junk.json"),
+        "{err}"
+    );
+    assert!(
+        stdout(&o).contains("accepted"),
+        "the good file is still checked"
+    );
+    // An output place that cannot exist is refused before any work.
+    let o = brdfnorm(&[
+        "derive",
+        "phong",
+        "--certificate",
+        "/nonexistent/dir/c.json",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
 }

@@ -375,7 +375,11 @@ fn the_index_summary_states_the_chains_domain() {
         (Lobe::BlinnPhong, "proved for $n \\ne -2$"),
     ];
     for (lobe, text) in expect {
-        let r = check(&derivation(lobe).unwrap(), &CheckConfig::symbolic_only(), None);
+        let r = check(
+            &derivation(lobe).unwrap(),
+            &CheckConfig::symbolic_only(),
+            None,
+        );
         assert_eq!(summary(&r).latex(), text, "{lobe}");
     }
     // A chain with a step proved only exactly is not summarized as proved.

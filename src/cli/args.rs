@@ -320,6 +320,26 @@ pub enum Command {
         /// Integer range of the exact check (|n| ≤ 10000).
         #[arg(long = "exact", value_name = "A..=B", default_value = "-8..=64", allow_hyphen_values = true, value_parser = range)]
         exact: Range,
+        /// Also write the certificate of every step proved for all n (JSON, docs/certificate.md),
+        /// for `brdfnorm certify` or any checker of the format.
+        #[arg(long, value_name = "FILE")]
+        certificate: Option<PathBuf>,
+    },
+    /// Re-verify certificates of symbolic verdicts with the small independent checker, which
+    /// shares no code with the symbolic kernel: each integral's antiderivative by differentiation,
+    /// each substitution, both sides as exact functions of n, and the claimed domain.
+    #[command(after_help = "Examples:
+  brdfnorm derive blinn-phong-brdf --certificate bp.json && brdfnorm certify bp.json
+  brdfnorm certify certs/*.json --json
+
+Exit status: 0 every certificate accepted, 1 a fact rejected or an internal failure, 2 a file
+that is not a certificate (the others are still checked).")]
+    Certify {
+        /// Certificate files ('-' reads standard input).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        #[command(flatten)]
+        json: Json,
     },
     /// Check derivations written in the .deriv format, LaTeX or Markdown, line by line: each line
     /// must equal the one before it (symbolically when both are in the kernel's class, else exactly

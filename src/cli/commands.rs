@@ -20,6 +20,7 @@ pub fn run(request: Request) -> Result<u8> {
         Request::Verify(r) => verify(r),
         Request::Derive(r) => derive(r),
         Request::Check(r) => check_files(r),
+        Request::Certify(r) => certify(r),
         Request::Bench(r) => bench(r),
         Request::AlbedoMax(r) => albedo_max(r),
         Request::AlbedoTable(r) => albedo_table(r),
@@ -55,6 +56,10 @@ fn derive(r: req::Derive) -> Result<u8> {
         ..Default::default()
     };
     let checked = check::check(&d, &cfg, r.at);
+    if let Some(path) = &r.certificate {
+        let c = check::certificate(&d, &checked);
+        report::files::write_file(path, report::json_pretty(&c).as_bytes())?;
+    }
     print_out(&match r.format {
         DeriveFormat::Json => report::json_pretty(&checked),
         DeriveFormat::Markdown => report::derive_markdown(&checked, r.exact, r.at),
@@ -64,19 +69,52 @@ fn derive(r: req::Derive) -> Result<u8> {
     Ok(u8::from(!checked.holds))
 }
 
+fn certify(r: req::Certify) -> Result<u8> {
+    let mut rows = Vec::new();
+    let mut unreadable = false;
+    for input in &r.inputs {
+        let name = input.name();
+        let parsed = input
+            .read()
+            .map_err(|e| format!("cannot read {name}: {e}"))
+            .and_then(|b| {
+                serde_json::from_slice::<brdfnorm::certificate::format::Certificate>(&b)
+                    .map_err(|e| format!("{name}: not a certificate: {e}"))
+            });
+        match parsed {
+            Ok(c) => match brdfnorm::certificate::check(&c) {
+                Err(e @ brdfnorm::certificate::CertificateError::Format(_)) => {
+                    eprintln!("brdfnorm: {name}: {e}");
+                    unreadable = true;
+                }
+                v => rows.push((name, v)),
+            },
+            Err(e) => {
+                // Named on stderr; the other files are still checked.
+                eprintln!("brdfnorm: {e}");
+                unreadable = true;
+            }
+        }
+    }
+    print_out(&if r.json {
+        report::certify_json(&rows)
+    } else {
+        report::certify_text(&rows)
+    })?;
+    Ok(if unreadable {
+        2
+    } else {
+        u8::from(rows.iter().any(|(_, v)| v.is_err()))
+    })
+}
+
 fn check_files(r: req::Check) -> Result<u8> {
     let mut reports = Vec::new();
     let mut texts = Vec::new();
     let mut unreadable = false;
     for input in &r.inputs {
         let path = input.name();
-        let bytes = match input {
-            req::Input::Stdin => {
-                let mut b = Vec::new();
-                std::io::Read::read_to_end(&mut std::io::stdin(), &mut b).map(|_| b)
-            }
-            req::Input::Path(p) => std::fs::read(p),
-        };
+        let bytes = input.read();
         let kind = r
             .kind
             .unwrap_or_else(|| brdfnorm::derivation::document::Kind::of_path(&path));

@@ -84,6 +84,16 @@ pub struct Derive {
     pub at: Option<i64>,
     /// The exact check's integer range, within [`check::MAX_EXACT_N`].
     pub exact: (i64, i64),
+    /// Where to write the certificate, checked writable before any work.
+    pub certificate: Option<PathBuf>,
+}
+
+/// `certify FILE...`.
+pub struct Certify {
+    /// The certificates.
+    pub inputs: Vec<Input>,
+    /// One JSON document.
+    pub json: bool,
 }
 
 /// One input of `check`: a path, or standard input for `-`.
@@ -95,11 +105,34 @@ pub enum Input {
 }
 
 impl Input {
+    /// A command-line file argument: `-` is standard input.
+    pub fn from_arg(f: PathBuf) -> Input {
+        if f.as_os_str() == "-" {
+            Input::Stdin
+        } else {
+            Input::Path(f)
+        }
+    }
+
     /// The name a report gives the input.
     pub fn name(&self) -> String {
         match self {
             Input::Path(p) => p.display().to_string(),
             Input::Stdin => "<stdin>".into(),
+        }
+    }
+
+    /// The input's bytes.
+    ///
+    /// # Errors
+    /// The I/O error of reading it.
+    pub fn read(&self) -> std::io::Result<Vec<u8>> {
+        match self {
+            Input::Stdin => {
+                let mut b = Vec::new();
+                std::io::Read::read_to_end(&mut std::io::stdin(), &mut b).map(|_| b)
+            }
+            Input::Path(p) => std::fs::read(p),
         }
     }
 }
@@ -254,6 +287,8 @@ pub enum Request {
     Derive(Derive),
     /// `check`.
     Check(Check),
+    /// `certify`.
+    Certify(Certify),
     /// `bench`.
     Bench(Bench),
     /// `albedo --check-max`.
@@ -301,7 +336,15 @@ impl Request {
                 format,
                 n,
                 exact,
+                certificate,
             } => Request::Derive(Derive {
+                certificate: match certificate {
+                    Some(p) => {
+                        report::files::check_output_path(&p)?;
+                        Some(p)
+                    }
+                    None => None,
+                },
                 lobe: lobe.into(),
                 format,
                 at: n.map(|e| e.exact_integer()).transpose()?,
@@ -312,6 +355,10 @@ impl Request {
                     u64::MAX,
                     "derive --exact",
                 )?,
+            }),
+            Command::Certify { files, json } => Request::Certify(Certify {
+                inputs: files.into_iter().map(Input::from_arg).collect(),
+                json: json.json,
             }),
             Command::Check {
                 files,
@@ -325,16 +372,7 @@ impl Request {
                 require,
                 domain,
             } => Request::Check(Check {
-                inputs: files
-                    .into_iter()
-                    .map(|f| {
-                        if f.as_os_str() == "-" {
-                            Input::Stdin
-                        } else {
-                            Input::Path(f)
-                        }
-                    })
-                    .collect(),
+                inputs: files.into_iter().map(Input::from_arg).collect(),
                 kind: format.map(|f| match f {
                     CheckFormat::Deriv => document::Kind::Deriv,
                     CheckFormat::Tex => document::Kind::Tex,

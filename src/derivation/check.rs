@@ -373,25 +373,10 @@ pub(crate) fn values_with(e: &Expr, cfg: &CheckConfig, prec: u32, cross_check: b
 pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainReport {
     let prec = cfg.precision();
     // Values of every right side and every `defines`, in parallel.
-    let exprs: Vec<&Expr> = d
-        .steps
-        .iter()
-        .flat_map(|s| std::iter::once(&s.expr).chain(s.defines.as_ref()))
-        .collect();
+    let (exprs, pairs) = pairing(d);
     let vals: Vec<Vals> = exprs.par_iter().map(|e| values(e, cfg, prec)).collect();
-    let mut idx = 0;
-    let mut last: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
     let mut steps = Vec::new();
-    for (i, s) in d.steps.iter().enumerate() {
-        let rhs_i = idx;
-        idx += 1;
-        let lhs_i = if s.defines.is_some() {
-            idx += 1;
-            Some(idx - 1)
-        } else {
-            last.get(s.subject.as_str()).copied()
-        };
-        last.insert(&s.subject, rhs_i);
+    for ((i, s), &(rhs_i, lhs_i)) in d.steps.iter().enumerate().zip(&pairs) {
         let mut rep = StepReport {
             value_at: value_at.map(|n| {
                 match (
@@ -433,6 +418,83 @@ pub fn check(d: &Derivation, cfg: &CheckConfig, value_at: Option<i64>) -> ChainR
         first_failure,
         steps,
         factor,
+    }
+}
+
+/// Every right side and `defines` of the chain, and for each step the index of its right side
+/// and of what it is compared with (the subject's previous right side, or what it defines).
+fn pairing(d: &Derivation) -> (Vec<&Expr>, Vec<(usize, Option<usize>)>) {
+    let exprs: Vec<&Expr> = d
+        .steps
+        .iter()
+        .flat_map(|s| std::iter::once(&s.expr).chain(s.defines.as_ref()))
+        .collect();
+    let mut idx = 0;
+    let mut last: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    let mut pairs = Vec::new();
+    for s in &d.steps {
+        let rhs_i = idx;
+        idx += 1;
+        let lhs_i = if s.defines.is_some() {
+            idx += 1;
+            Some(idx - 1)
+        } else {
+            last.get(s.subject.as_str()).copied()
+        };
+        last.insert(&s.subject, rhs_i);
+        pairs.push((rhs_i, lhs_i));
+    }
+    (exprs, pairs)
+}
+
+/// The certificate of every step of `r` proved for all n ([`crate::certificate`]): both sides
+/// with the antiderivatives and substitutions that give their integrals, and the domain claimed.
+/// A proved step the certificate cannot carry is listed with the reason.
+///
+/// ```
+/// use brdfnorm::derivation::{builtin, check};
+/// use brdfnorm::lobe::Lobe;
+/// let d = builtin::derivation(Lobe::BlinnPhongBrdf).unwrap();
+/// let r = check::check(&d, &check::CheckConfig::symbolic_only(), None);
+/// let c = check::certificate(&d, &r);
+/// let ok = brdfnorm::certificate::check(&c).unwrap();
+/// assert_eq!((ok.steps, ok.uncertified), (12, 0));
+/// ```
+pub fn certificate(d: &Derivation, r: &ChainReport) -> crate::certificate::format::Certificate {
+    use crate::certificate::format::{self, Certificate, Domain, Uncertified};
+    let (exprs, pairs) = pairing(d);
+    let ascii = |s: &String| s.replace('−', "-");
+    let mut steps = Vec::new();
+    let mut uncertified = Vec::new();
+    for (rep, &(rhs_i, lhs_i)) in r.steps.iter().zip(&pairs) {
+        let Some(lhs_i) = lhs_i.filter(|_| rep.holds && rep.strength == Strength::Symbolic) else {
+            continue;
+        };
+        let sides = crate::symbolic::certificate::node(exprs[lhs_i])
+            .and_then(|l| Ok((l, crate::symbolic::certificate::node(exprs[rhs_i])?)));
+        match sides {
+            Ok((lhs, rhs)) => steps.push(format::Step {
+                step: rep.number,
+                subject: rep.subject.clone(),
+                domain: Domain {
+                    lower_bound: rep.lower_bound.as_ref().map(ascii),
+                    excluded: rep.excluded.iter().map(ascii).collect(),
+                },
+                lhs,
+                rhs,
+            }),
+            Err(e) => uncertified.push(Uncertified {
+                step: rep.number,
+                reason: e.0,
+            }),
+        }
+    }
+    Certificate {
+        format: format::FORMAT.into(),
+        version: format::VERSION,
+        derivation: d.lobe.to_string(),
+        steps,
+        uncertified,
     }
 }
 

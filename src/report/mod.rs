@@ -96,6 +96,58 @@ fn check_name(c: Check) -> &'static str {
     }
 }
 
+/// One certificate's verdict, by file.
+pub type CertifyRow = (
+    String,
+    Result<crate::certificate::Accepted, crate::certificate::CertificateError>,
+);
+
+/// `certify`'s verdicts, one line per file.
+pub fn certify_text(rows: &[CertifyRow]) -> String {
+    let mut s = String::new();
+    for (file, v) in rows {
+        let _ = match v {
+            Ok(a) => writeln!(
+                s,
+                "{file}: accepted: {} steps, {} integrals and brackets re-derived{}",
+                a.steps,
+                a.facts,
+                if a.uncertified > 0 {
+                    format!(
+                        "; {} proved steps not carried by the certificate",
+                        a.uncertified
+                    )
+                } else {
+                    String::new()
+                }
+            ),
+            Err(e) => writeln!(s, "{file}: REJECTED: {e}"),
+        };
+    }
+    s
+}
+
+/// `certify --json`: one object per file.
+pub fn certify_json(rows: &[CertifyRow]) -> String {
+    use crate::certificate::CertificateError;
+    let v: Vec<serde_json::Value> = rows
+        .iter()
+        .map(|(file, v)| match v {
+            Ok(a) => serde_json::json!({
+                "file": file, "accepted": true, "steps": a.steps, "facts": a.facts,
+                "uncertified": a.uncertified,
+            }),
+            Err(CertificateError::Rejected { step, fact, reason }) => serde_json::json!({
+                "file": file, "accepted": false, "step": step, "fact": fact, "reason": reason,
+            }),
+            Err(e) => serde_json::json!({
+                "file": file, "accepted": false, "reason": e.to_string(),
+            }),
+        })
+        .collect();
+    json_pretty(&v)
+}
+
 /// The `verify` table, failures and summary line.
 pub fn verify_text(r: &Report) -> String {
     let mut s = String::new();
@@ -115,7 +167,18 @@ pub fn verify_text(r: &Report) -> String {
             l.passed,
             l.failures.len(),
             l.seconds,
-            l.symbolic
+            if l.certified {
+                format!("{}, certified", l.symbolic)
+            } else {
+                l.symbolic.clone()
+            }
+        );
+    }
+    for l in r.lobes.iter().filter(|l| !l.certified) {
+        let _ = writeln!(
+            s,
+            "FAILED {}: the certificate of its derivation: {}",
+            l.lobe, l.certificate
         );
     }
     for l in &r.lobes {
@@ -137,7 +200,7 @@ pub fn verify_text(r: &Report) -> String {
     if r.passed() {
         let _ = writeln!(
             s,
-            "all {} checks passed: derivations symbolic (column), routes {} in the range, digits correctly rounded to {}, in {:.3} s",
+            "all {} checks passed: derivations symbolic and certified (column), routes {} in the range, digits correctly rounded to {}, in {:.3} s",
             r.checks(),
             r.strength,
             r.digits,

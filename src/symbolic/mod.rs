@@ -15,6 +15,7 @@
 //! ```
 
 pub mod affine;
+pub mod certificate;
 pub mod constant;
 mod exact_eval;
 pub mod expr;

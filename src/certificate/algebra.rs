@@ -1,0 +1,285 @@
+//! The checker's numbers: polynomials in n over Q, sums of such polynomials times π^k·2^(a·n + b),
+//! and quotients of those, kept with their denominators as a list of factors so that where a
+//! value is undefined stays visible.
+
+use std::collections::BTreeMap;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, ToPrimitive, Zero};
+
+/// A rational number.
+pub type Q = BigRational;
+
+pub(super) fn q(v: i64) -> Q {
+    Q::from_integer(BigInt::from(v))
+}
+
+/// A polynomial in n, coefficients lowest degree first, no trailing zero.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Default)]
+pub struct Poly(pub Vec<Q>);
+
+impl Poly {
+    pub(super) fn constant(c: Q) -> Poly {
+        Poly(vec![c]).trim()
+    }
+    /// a·n + b.
+    pub(super) fn affine(a: &Q, b: &Q) -> Poly {
+        Poly(vec![b.clone(), a.clone()]).trim()
+    }
+    fn trim(mut self) -> Poly {
+        while self.0.last().is_some_and(Zero::is_zero) {
+            self.0.pop();
+        }
+        self
+    }
+    pub(super) fn is_zero(&self) -> bool {
+        self.0.is_empty()
+    }
+    pub(super) fn degree(&self) -> usize {
+        self.0.len().saturating_sub(1)
+    }
+    pub(super) fn add(&self, o: &Poly) -> Poly {
+        let mut c = vec![Q::zero(); self.0.len().max(o.0.len())];
+        for (i, x) in self.0.iter().enumerate() {
+            c[i] += x;
+        }
+        for (i, x) in o.0.iter().enumerate() {
+            c[i] += x;
+        }
+        Poly(c).trim()
+    }
+    pub(super) fn scale(&self, k: &Q) -> Poly {
+        Poly(self.0.iter().map(|x| x * k).collect()).trim()
+    }
+    pub(super) fn mul(&self, o: &Poly) -> Poly {
+        if self.is_zero() || o.is_zero() {
+            return Poly::default();
+        }
+        let mut c = vec![Q::zero(); self.0.len() + o.0.len() - 1];
+        for (i, x) in self.0.iter().enumerate() {
+            for (j, y) in o.0.iter().enumerate() {
+                c[i + j] += x * y;
+            }
+        }
+        Poly(c).trim()
+    }
+    pub(super) fn eval(&self, n: &Q) -> Q {
+        self.0.iter().rev().fold(Q::zero(), |acc, c| acc * n + c)
+    }
+    /// The quotient by (n − r) when r is a root.
+    pub(super) fn deflate(&self, r: &Q) -> Option<Poly> {
+        if self.is_zero() || !self.eval(r).is_zero() {
+            return None;
+        }
+        // Synthetic division, highest coefficient first.
+        let mut out = vec![Q::zero(); self.0.len() - 1];
+        let mut carry = Q::zero();
+        for i in (1..self.0.len()).rev() {
+            carry = &carry * r + &self.0[i];
+            out[i - 1] = carry.clone();
+        }
+        Some(Poly(out).trim())
+    }
+}
+
+/// π^pi·2^(two_a·n + two_b), with 0 ≤ two_b < 1 (the integer part of the power of two belongs to
+/// the coefficient).
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Basis {
+    pub pi: i64,
+    pub two_a: Q,
+    pub two_b: Q,
+}
+
+impl Basis {
+    pub(super) fn one() -> Basis {
+        Basis {
+            pi: 0,
+            two_a: Q::zero(),
+            two_b: Q::zero(),
+        }
+    }
+    /// π^pi·2^(a·n + b) as a basis element and the rational 2^floor(b) split off.
+    pub(super) fn new(pi: i64, a: Q, b: Q) -> (Basis, Q) {
+        let fl = b.floor();
+        let k = fl.to_integer().to_i64().unwrap_or(0);
+        let two_b = b - fl;
+        let factor = if k >= 0 {
+            q(1) * Q::from_integer(BigInt::from(2).pow(k as u32))
+        } else {
+            Q::new(BigInt::one(), BigInt::from(2).pow((-k) as u32))
+        };
+        (
+            Basis {
+                pi,
+                two_a: a,
+                two_b,
+            },
+            factor,
+        )
+    }
+    fn mul(&self, o: &Basis) -> (Basis, Q) {
+        Basis::new(
+            self.pi + o.pi,
+            &self.two_a + &o.two_a,
+            &self.two_b + &o.two_b,
+        )
+    }
+}
+
+/// Σ pᵢ(n)·basisᵢ, each basis element once, no zero polynomial.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Default)]
+pub struct ExpPoly(pub BTreeMap<Basis, Poly>);
+
+impl ExpPoly {
+    pub(super) fn term(b: Basis, p: Poly) -> ExpPoly {
+        let mut m = BTreeMap::new();
+        if !p.is_zero() {
+            m.insert(b, p);
+        }
+        ExpPoly(m)
+    }
+    pub(super) fn poly(p: Poly) -> ExpPoly {
+        ExpPoly::term(Basis::one(), p)
+    }
+    pub(super) fn is_zero(&self) -> bool {
+        self.0.is_empty()
+    }
+    pub(super) fn add(&self, o: &ExpPoly) -> ExpPoly {
+        let mut m = self.0.clone();
+        for (b, p) in &o.0 {
+            let s = m.get(b).map_or_else(|| p.clone(), |x| x.add(p));
+            if s.is_zero() {
+                m.remove(b);
+            } else {
+                m.insert(b.clone(), s);
+            }
+        }
+        ExpPoly(m)
+    }
+    pub(super) fn neg(&self) -> ExpPoly {
+        ExpPoly(
+            self.0
+                .iter()
+                .map(|(b, p)| (b.clone(), p.scale(&q(-1))))
+                .collect(),
+        )
+    }
+    pub(super) fn mul(&self, o: &ExpPoly) -> ExpPoly {
+        let mut acc = ExpPoly::default();
+        for (b1, p1) in &self.0 {
+            for (b2, p2) in &o.0 {
+                let (b, k) = b1.mul(b2);
+                acc = acc.add(&ExpPoly::term(b, p1.mul(p2).scale(&k)));
+            }
+        }
+        acc
+    }
+}
+
+/// num / (den₁·den₂·…): a value of the class, defined where no factor of its denominator
+/// vanishes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Value {
+    pub num: ExpPoly,
+    pub den: Vec<ExpPoly>,
+}
+
+impl Value {
+    pub(super) fn of(num: ExpPoly) -> Value {
+        Value {
+            num,
+            den: Vec::new(),
+        }
+    }
+    pub(super) fn rational(r: Q) -> Value {
+        Value::of(ExpPoly::poly(Poly::constant(r)))
+    }
+    fn den_product(&self) -> ExpPoly {
+        self.den
+            .iter()
+            .fold(ExpPoly::poly(Poly::constant(q(1))), |a, d| a.mul(d))
+    }
+    pub(super) fn add(&self, o: &Value) -> Value {
+        // Identical denominators (the common case: terms of one sum) are not multiplied again.
+        if self.den == o.den {
+            return Value {
+                num: self.num.add(&o.num),
+                den: self.den.clone(),
+            };
+        }
+        let mut den = self.den.clone();
+        den.extend(o.den.iter().cloned());
+        Value {
+            num: self
+                .num
+                .mul(&o.den_product())
+                .add(&o.num.mul(&self.den_product())),
+            den,
+        }
+    }
+    pub(super) fn neg(&self) -> Value {
+        Value {
+            num: self.num.neg(),
+            den: self.den.clone(),
+        }
+    }
+    pub(super) fn mul(&self, o: &Value) -> Value {
+        let mut den = self.den.clone();
+        den.extend(o.den.iter().cloned());
+        Value {
+            num: self.num.mul(&o.num),
+            den,
+        }
+    }
+    /// self / o; `o`'s numerator becomes a factor of the denominator.
+    pub(super) fn div(&self, o: &Value) -> Value {
+        let mut den = self.den.clone();
+        den.push(o.num.clone());
+        Value {
+            num: self.num.mul(&o.den_product()),
+            den,
+        }
+    }
+    /// Whether self = o wherever both are defined.
+    pub(super) fn same(&self, o: &Value) -> bool {
+        self.num
+            .mul(&o.den_product())
+            .add(&self.den_product().mul(&o.num).neg())
+            .is_zero()
+    }
+}
+
+/// Whether the factor vanishes at the rational n: its terms grouped by the fractional part of
+/// their power of two, since 2^(j/m) for 0 ≤ j < m are linearly independent over Q.
+pub(super) fn vanishes_at(d: &ExpPoly, n: &Q) -> bool {
+    let mut classes: BTreeMap<(i64, Q), Q> = BTreeMap::new();
+    for (b, p) in &d.0 {
+        let e = &b.two_a * n + &b.two_b;
+        let fl = e.floor();
+        let (_, k) = Basis::new(0, Q::zero(), fl.clone());
+        let frac = e - fl;
+        *classes.entry((b.pi, frac)).or_insert_with(Q::zero) += p.eval(n) * k;
+    }
+    classes.values().all(Zero::is_zero)
+}
+
+/// An upper bound on the number of real zeros of the factor, counted with multiplicity: for
+/// Σ pᵢ(n)·2^(kᵢ·n) with distinct rates kᵢ, Σ (deg pᵢ + 1) − 1 (Rolle's theorem applied to the
+/// exponential polynomial, one derivative per removed term). Terms with one rate but different
+/// powers of π are independent over the rationals only as numbers, not as functions, so π is
+/// taken as a common factor: a factor with two powers of π gets no bound.
+pub(super) fn zero_bound(d: &ExpPoly) -> Option<usize> {
+    let pi = d.0.keys().next()?.pi;
+    let mut rates: BTreeMap<&Q, usize> = BTreeMap::new();
+    for (b, p) in &d.0 {
+        if b.pi != pi {
+            return None;
+        }
+        // Terms of one rate and different constant parts share the rate: degree adds up.
+        let e = rates.entry(&b.two_a).or_insert(0);
+        *e = (*e).max(p.degree() + 1);
+    }
+    Some(rates.values().sum::<usize>() - 1)
+}

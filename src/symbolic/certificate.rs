@@ -1,0 +1,238 @@
+//! Writing what the kernel's evaluation of an expression used as a certificate node
+//! ([`crate::certificate::format`]): constants as polynomials and powers, each integral with the
+//! antiderivative (after t = cos θ for an integral in θ) that gives its value. The checker in
+//! [`crate::certificate`] re-verifies it without this module.
+
+use std::collections::BTreeMap;
+
+use rug::Rational;
+
+use super::affine::Affine;
+use super::constant::Closed;
+use super::expr::Expr;
+use super::ratfunc::RatFunc;
+use super::side::Sides;
+use super::term::{Atom, Bound, Integrand, OutOfClass, Var};
+use crate::certificate::format::{self, Node, Proof};
+
+fn num(r: &Rational) -> String {
+    r.to_string()
+}
+
+fn constant(c: &Closed) -> format::Constant {
+    c.terms()
+        .map(|(b, r)| format::Term {
+            num: r.num().coeffs().iter().map(num).collect(),
+            den: if r.den().coeffs() == [Rational::from(1)] {
+                Vec::new()
+            } else {
+                r.den().coeffs().iter().map(num).collect()
+            },
+            pi: i64::from(b.pi),
+            two: [num(&b.two_a), num(&b.two_b)],
+        })
+        .collect()
+}
+
+fn atom(a: Atom) -> &'static str {
+    match a {
+        Atom::T => "t",
+        Atom::HalfOnePlusT => "(1+t)/2",
+        Atom::Cos => "cos θ",
+        Atom::Sin => "sin θ",
+        Atom::HalfOnePlusCos => "(1+cos θ)/2",
+        Atom::CosHalf => "cos(θ/2)",
+    }
+}
+
+fn integrand(f: &Integrand) -> format::Integrand {
+    f.terms()
+        .map(|(p, c)| format::Monomial {
+            c: constant(c),
+            pow: p
+                .iter()
+                .map(|(a, e)| (atom(*a).to_string(), [num(&e.a), num(&e.b)]))
+                .collect::<BTreeMap<_, _>>(),
+        })
+        .collect()
+}
+
+fn var(v: Var) -> &'static str {
+    match v {
+        Var::T => "t",
+        Var::Theta => "θ",
+        Var::Phi => "φ",
+    }
+}
+
+fn bound(b: Bound) -> &'static str {
+    b.text()
+}
+
+fn recip(e: &Affine) -> Result<Closed, OutOfClass> {
+    RatFunc::constant(Rational::from(1))
+        .checked_div(&RatFunc::poly(e.to_poly()))
+        .map(Closed::ratfunc)
+        .ok_or_else(|| OutOfClass("division by 0 in the power rule".into()))
+}
+
+/// An antiderivative in t of every monomial of the class: the power rule for tᵉ and ((1+t)/2)ᵉ,
+/// and for tᵏ·((1+t)/2)ᵉ (k natural) the expansion t = 2u − 1, u = (1+t)/2:
+/// Σⱼ C(k,j)·2ʲ·(−1)^(k−j)·2·u^(e+j+1)/(e+j+1).
+fn antiderivative_t(f: &Integrand) -> Result<Integrand, OutOfClass> {
+    let mut out = Integrand::zero(Var::T);
+    for (p, c) in f.terms() {
+        let e1 = p.get(&Atom::T);
+        let e3 = p.get(&Atom::HalfOnePlusT);
+        if p.keys().any(|a| !matches!(a, Atom::T | Atom::HalfOnePlusT)) {
+            return Err(OutOfClass("a θ atom in an integrand in t".into()));
+        }
+        let one = Integrand::monomial(Var::T, c.clone(), &[]);
+        let term = match (e1, e3) {
+            (_, None) | (None, _) => {
+                let mono = Integrand::monomial(
+                    Var::T,
+                    c.clone(),
+                    &p.iter().map(|(a, e)| (*a, e.clone())).collect::<Vec<_>>(),
+                );
+                if p.is_empty() {
+                    one.mul(&Integrand::monomial(
+                        Var::T,
+                        Closed::int(1),
+                        &[(Atom::T, Affine::constant(1))],
+                    ))
+                } else {
+                    mono.antiderivative(&mut Sides::new())?
+                }
+            }
+            (Some(k), Some(e)) => {
+                let k = k
+                    .as_constant()
+                    .filter(|k| *k.denom() == 1 && k.cmp0().is_ge())
+                    .and_then(|k| k.numer().to_u32())
+                    .ok_or_else(|| OutOfClass("tᵉ·((1+t)/2)ᵉ′ with e not natural".into()))?;
+                let mut acc = Integrand::zero(Var::T);
+                let mut binom = Rational::from(1);
+                for j in 0..=k {
+                    let s1 = e.add_const(i64::from(j) + 1);
+                    let sign = if (k - j) % 2 == 0 { 1 } else { -1 };
+                    let coef = Rational::from(&binom * sign) * (Rational::from(1) << (j + 1));
+                    let cj = c.mul(&Closed::rational(coef)).mul(&recip(&s1)?);
+                    acc = acc.add(&Integrand::monomial(
+                        Var::T,
+                        cj,
+                        &[(Atom::HalfOnePlusT, s1)],
+                    ));
+                    binom = binom * Rational::from(k - j) / Rational::from(j + 1);
+                }
+                acc
+            }
+        };
+        out = out.add(&term);
+    }
+    Ok(out)
+}
+
+/// cos at a bound of θ.
+fn cos_bound(b: Bound) -> Result<&'static str, OutOfClass> {
+    match b {
+        Bound::Zero => Ok("1"),
+        Bound::HalfPi => Ok("0"),
+        other => Err(OutOfClass(format!(
+            "cos {} is not a bound in t",
+            other.text()
+        ))),
+    }
+}
+
+/// The proof of ∫_lo^hi f d(var) between bounds of the class.
+fn proof(f: &Integrand, lo: Bound, hi: Bound) -> Result<Proof, OutOfClass> {
+    match f.var() {
+        Var::T => Ok(Proof::Antiderivative {
+            antiderivative: integrand(&antiderivative_t(f)?),
+        }),
+        Var::Theta => {
+            // f dθ = −h dt with h = substitute_cos(f), so g = −h.
+            let g = f.substitute_cos()?.neg();
+            Ok(Proof::CosSubstitution {
+                g: integrand(&g),
+                t_lo: cos_bound(lo)?.into(),
+                t_hi: cos_bound(hi)?.into(),
+                then: Box::new(Proof::Antiderivative {
+                    antiderivative: integrand(&antiderivative_t(&g)?),
+                }),
+            })
+        }
+        Var::Phi => Err(OutOfClass(
+            "an integral in φ alone is not carried by the certificate".into(),
+        )),
+    }
+}
+
+/// The certificate node of an expression, with a proof for each integral.
+///
+/// # Errors
+/// [`OutOfClass`] for what the certificate does not carry yet: integrals in any variable
+/// reduced by substitution ([`super::substitution`]), and integrals in φ alone.
+///
+/// ```
+/// use brdfnorm::symbolic::{Affine, Atom, Bound, Closed, Expr, Integrand, Var};
+/// use brdfnorm::symbolic::certificate::node;
+/// let pows = [(Atom::Cos, Affine::n()), (Atom::Sin, Affine::constant(1))];
+/// let f = Integrand::monomial(Var::Theta, Closed::int(1), &pows);
+/// let n = node(&Expr::Integral { f, lo: Bound::Zero, hi: Bound::HalfPi }).unwrap();
+/// let json = serde_json::to_string(&n).unwrap();
+/// assert!(json.contains("cos-substitution") && json.contains("antiderivative"), "{json}");
+/// ```
+pub fn node(e: &Expr) -> Result<Node, OutOfClass> {
+    let all = |v: &[Expr]| v.iter().map(node).collect::<Result<Vec<_>, _>>();
+    Ok(match e {
+        Expr::Const(c) => Node::Constant { value: constant(c) },
+        Expr::Sum(v) => Node::Sum { terms: all(v)? },
+        Expr::Prod(v) => Node::Product { factors: all(v)? },
+        Expr::Quot(a, b) => Node::Quotient {
+            num: Box::new(node(a)?),
+            den: Box::new(node(b)?),
+        },
+        Expr::Neg(a) => Node::Negation {
+            of: Box::new(node(a)?),
+        },
+        Expr::Named(n, v) => Node::Named {
+            name: n.clone(),
+            value: Box::new(node(v)?),
+        },
+        Expr::Integral { f, lo, hi } => Node::Integral {
+            var: var(f.var()).into(),
+            f: integrand(f),
+            lo: bound(*lo).into(),
+            hi: bound(*hi).into(),
+            proof: proof(f, *lo, *hi)?,
+        },
+        Expr::Bracket { f, lo, hi } => Node::Bracket {
+            var: var(f.var()).into(),
+            f: integrand(f),
+            lo: bound(*lo).into(),
+            hi: bound(*hi).into(),
+        },
+        Expr::Double(f) => Node::Double {
+            f: integrand(f),
+            proof: proof(f, Bound::Zero, Bound::HalfPi)?,
+        },
+        Expr::Hemisphere(f) => {
+            let sin = Integrand::monomial(
+                Var::Theta,
+                Closed::int(1),
+                &[(Atom::Sin, Affine::constant(1))],
+            );
+            Node::Hemisphere {
+                lobe: integrand(f),
+                proof: proof(&f.mul(&sin), Bound::Zero, Bound::HalfPi)?,
+            }
+        }
+        Expr::Reduced(_) | Expr::Evaluated(_) => {
+            return Err(OutOfClass(
+                "an integral reduced by substitution in its own variable is not carried by the certificate yet".into(),
+            ));
+        }
+    })
+}
