@@ -189,3 +189,43 @@ fn a_canonical_form_with_one_coefficient_changed_is_rejected() {
     assert_eq!((at, fact.as_str()), (step, "the two sides"));
     assert!(reason.contains("differ"), "{reason}");
 }
+
+/// The Lean export states one theorem per certified step with the claimed domain as hypotheses,
+/// its brackets balance, and its `sorry` count is the one its header states.
+#[test]
+fn the_lean_export_states_every_certified_step() {
+    use brdfnorm::report::lean::file;
+    let certs: Vec<Certificate> = Lobe::ALL.into_iter().map(certificate).collect();
+    let (lean, sorries) = file(&certs);
+    let total: usize = certs.iter().map(|c| c.steps.len()).sum();
+    assert_eq!(lean.matches("\ntheorem ").count(), total);
+    assert!(lean.contains(&format!("-- {total} theorems, {sorries} left as sorry")));
+    assert_eq!(lean.matches("\n  sorry").count(), sorries);
+    assert!(sorries <= total);
+    for c in &certs {
+        for s in &c.steps {
+            let name = format!(
+                "theorem {}_step_{} (n : ℝ)",
+                c.derivation.replace('-', "_"),
+                s.step
+            );
+            let at = lean.find(&name).unwrap_or_else(|| panic!("{name}"));
+            let head = &lean[at..at + lean[at..].find(":=").unwrap()];
+            if let Some(l) = &s.domain.lower_bound {
+                assert!(head.contains(&format!("(h_lb : ({l} : ℝ) < n)")), "{head}");
+            }
+            for x in &s.domain.excluded {
+                assert!(head.contains(&format!("n ≠ ({x} : ℝ)")), "{head}");
+            }
+        }
+    }
+    for (open, close) in [('(', ')'), ('[', ']'), ('{', '}')] {
+        assert_eq!(
+            lean.matches(open).count(),
+            lean.matches(close).count(),
+            "{open}{close}"
+        );
+    }
+    assert!(!lean.contains('«'), "an atom without a Lean name");
+    assert!(lean.contains("∫ t in (0 : ℝ)..(1 : ℝ)") && lean.contains("Real.pi / 2"));
+}

@@ -60,7 +60,8 @@ pub struct Domain {
     pub excluded: Vec<String>,
 }
 
-/// c(n)·π^pi·2^(two[0]·n + two[1]) with c(n) = num(n)/den(n), polynomials lowest degree first.
+/// c(n)·π^pi·2^(a·n + b) with c(n) = num(n)/den(n) and `two` = `[a, b]`, polynomials lowest
+/// degree first.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Term {
     /// The numerator's coefficients (rationals), lowest degree first.

@@ -172,6 +172,8 @@ pub enum DeriveFormat {
     Latex,
     /// One JSON document.
     Json,
+    /// The certified steps as Lean 4 theorems (docs/certificate.md).
+    Lean,
 }
 
 /// `doc --format`.

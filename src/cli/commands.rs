@@ -65,6 +65,7 @@ fn derive(r: req::Derive) -> Result<u8> {
         DeriveFormat::Markdown => report::derive_markdown(&checked, r.exact, r.at),
         DeriveFormat::Latex => report::derive_latex(&checked, r.exact, r.at),
         DeriveFormat::Text => report::derive_text(&checked, r.exact, r.at),
+        DeriveFormat::Lean => report::lean::file(&[check::certificate(&d, &checked)]).0,
     })?;
     Ok(u8::from(!checked.holds))
 }

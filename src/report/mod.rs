@@ -9,6 +9,7 @@ pub mod compensation;
 pub mod derivation_layout;
 mod error;
 pub mod files;
+pub mod lean;
 pub mod math_box;
 pub mod shader;
 #[cfg(feature = "docs")]

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Mutation run over the symbolic kernel, against the independent certificate checker: each mutant
+# below changes one line of src/symbolic/. For each it reports whether the kernel's verdicts on
+# the four built-in derivations change (`derive --format json` against the unmutated build),
+# whether the kernel's test suite kills it, and whether the checker (`certify` on the
+# certificates the mutated kernel writes) rejects them. The run fails if a mutant changes a
+# verdict and neither the suite nor the checker catches it.
+#
+# Usage: scripts/kernel-mutants.sh        (a few minutes per mutant: builds and three test files)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+. scripts/ensure-m4.sh
+
+# Four entries per mutant: file, the exact line to replace, its replacement, what it breaks.
+MUTANTS=(
+  'src/symbolic/expr.rs'
+    '            sides.exclude(p);'
+    '            let _ = p;'
+    'a pole of a side is not excluded'
+  'src/symbolic/expr.rs'
+    '        sides.positive(&e);'
+    '        let _ = &e;'
+    'the convergence condition of ∫₀¹ tᵉ dt is dropped'
+  'src/symbolic/expr.rs'
+    '        let coef = Rational::from(&binom * sign) * (Rational::from(1) << (j + 1) as u32);'
+    '        let coef = Rational::from(&binom * sign) * (Rational::from(1) << j as u32);'
+    'the Jacobian dt = 2 du of t = 2u − 1 is lost'
+  'src/symbolic/term.rs'
+    '                    Atom::CosHalf => (Atom::HalfOnePlusT, e.scale(&Rational::from((1, 2)))),'
+    '                    Atom::CosHalf => (Atom::HalfOnePlusT, e.clone()),'
+    'cos(θ/2) = ((1+t)/2)^(1/2) loses its square root'
+  'src/symbolic/term.rs'
+    '            Atom::CosHalf => (Atom::HalfOnePlusCos, e.scale(&Rational::from((1, 2)))),'
+    '            Atom::CosHalf => (Atom::HalfOnePlusCos, e.clone()),'
+    'the half-angle identity loses its square root'
+  'src/symbolic/term.rs'
+    '                        Closed::int(2)'
+    '                        Closed::int(1)'
+    'the power rule for ((1+t)/2)ᵉ loses the factor 2'
+  'src/symbolic/term.rs'
+    '                    sides.nonzero(&e1);'
+    '                    sides.nonzero(&e1.add_const(1));'
+    'the power rule excludes the wrong exponent'
+  'src/symbolic/constant.rs'
+    '        self.num.mul(&o.den) == o.num.mul(&self.den)'
+    '        self.num.mul(&o.den).terms().count() == o.num.mul(&self.den).terms().count()'
+    'canonical forms compared by their number of terms only'
+)
+
+backup="$(mktemp -d)"
+current=""
+# Put the file under mutation back from its copy (never from git: uncommitted work survives).
+restore() { [ -n "$current" ] && cp "$backup/file" "$current"; current=""; }
+trap 'restore; rm -rf "$backup"' EXIT
+
+lobes=(phong phong-brdf blinn-phong-brdf blinn-phong)
+bin() { "$(cargo metadata --format-version 1 --no-deps | sed -E 's/.*"target_directory":"([^"]*)".*/\1/')/release/brdfnorm" "$@"; }
+verdicts() {
+  cargo build --release --quiet 2>/dev/null || return 1
+  for l in "${lobes[@]}"; do bin derive "$l" --format json --exact -4..=16 || true; done
+}
+certified() {
+  local files=()
+  for l in "${lobes[@]}"; do
+    bin derive "$l" --exact 0..=0 --certificate "$backup/$l.json" >/dev/null 2>&1 || true
+    [ -f "$backup/$l.json" ] && files+=("$backup/$l.json")
+  done
+  [ ${#files[@]} -eq ${#lobes[@]} ] && bin certify "${files[@]}" >/dev/null 2>&1
+}
+
+verdicts > "$backup/baseline"
+count=$((${#MUTANTS[@]} / 4)) changed=0 by_suite=0 by_checker=0 missed=0
+printf '%-9s %-8s %-8s %s\n' verdicts suite checker mutant
+for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
+  file=${MUTANTS[i]} from=${MUTANTS[i + 1]} to=${MUTANTS[i + 2]} what=${MUTANTS[i + 3]}
+  grep -qxF -- "$from" "$file" || { echo "kernel-mutants: line not found in $file: $from" >&2; exit 2; }
+  cp "$file" "$backup/file"
+  current="$file"
+  FROM="$from" TO="$to" perl -0pi -e 's/^\Q$ENV{FROM}\E$/$ENV{TO}/m' "$file"
+  grep -qxF -- "$to" "$file" || { echo "kernel-mutants: mutant not applied in $file: $to" >&2; exit 2; }
+  rm -f "$backup"/*.json
+  if ! verdicts > "$backup/mutant"; then
+    printf '%-9s %-8s %-8s %s\n' '-' '-' '-' "$what (does not build)"
+    restore
+    continue
+  fi
+  v=same s=survived c=accepted
+  cmp -s "$backup/baseline" "$backup/mutant" || { v=changed; changed=$((changed + 1)); }
+  if ! cargo test --release --quiet --test derivations --test symbolic_algebra --test typeset_round_trip >/dev/null 2>&1; then
+    s=killed; by_suite=$((by_suite + 1))
+  fi
+  if ! certified; then c=rejected; by_checker=$((by_checker + 1)); fi
+  # A changed verdict that the suite lets through and the checker accepts may be a false ✓.
+  if [ "$v" = changed ] && [ "$s" = survived ] && [ "$c" = accepted ]; then
+    missed=$((missed + 1))
+  fi
+  printf '%-9s %-8s %-8s %s\n' "$v" "$s" "$c" "$what"
+  restore
+done
+echo "kernel-mutants: $count mutants, $changed change a verdict, $by_suite killed by the suite, $by_checker rejected by the checker, $missed changed and caught by neither"
+[ "$missed" -eq 0 ]
