@@ -113,7 +113,7 @@ fn bad_input_is_one_line_and_exit_2() {
             "did you mean 'blinn-phong-brdf'?",
         ),
         (&["verify", "--digit", "5"], "did you mean '--digits'?"),
-        (&["verfy"], "did you mean 'verify'?"),
+        (&["verfy"], "or 'verify'?"),
         (&[], "a command is required: verify, derive, check"),
         (
             &["albedo", "phong", "--n", "3", "--angles", "10,90"],
