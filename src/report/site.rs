@@ -424,10 +424,10 @@ fn stability_pages() -> Result<Vec<Page>> {
     let mut pages = Vec::new();
     let mut s = String::from(
         "[index](index.md)\n\n# Stability: where each way of computing F(n) fails\n\n\
-         Every form of F(n) in f32 and f64, and the f64 quadrature rules and Monte Carlo, against \
-         the correctly rounded value over real n from −6 to 10⁷ (`brdfnorm stability`). Errors are \
-         in ulps of the format at the exact value; a run fails where it loses more than half the \
-         format's digits.\n\n",
+         Every form of F(n) in f32 and f64 over real n from −6 to 10⁷, and the f64 quadrature \
+         rules and Monte Carlo at n = 0, 0.5, 1, 2, 5, …, 10⁵, against the correctly rounded value \
+         (`brdfnorm stability`). Errors are in ulps of the format at the exact value; a run fails \
+         where it loses more than half the format's digits.\n\n",
     );
     for lobe in Lobe::ALL {
         let name = format!("stability/stability-{lobe}.svg");
@@ -439,24 +439,16 @@ fn stability_pages() -> Result<Vec<Page>> {
             s,
             "## {lobe}\n\n![{lobe}]({name})\n\n| source | formula or rung | worst (ulps) | at n | fails |\n|---|---|---|---|---|"
         );
+        use super::studies::{failures_text, readable, what_text};
         for r in rows.iter().filter(|r| r.lobe == lobe) {
-            let worst = if r.worst_ulps.is_finite() {
-                format!("{:.3e}", r.worst_ulps)
-            } else {
-                "NaN".into()
-            };
-            let fails: Vec<String> = r
-                .failures
-                .iter()
-                .map(|f| format!("[{:e}, {:e}]: {}", f.from, f.to, f.reason))
-                .collect();
             let _ = writeln!(
                 s,
-                "| {} | {} | {worst} | {:e} | {} |",
+                "| {} | {} | {} | {} | {} |",
                 r.source,
-                super::math_box::markdown_text(&r.what),
-                r.worst_n,
-                super::math_box::markdown_text(&fails.join("; "))
+                super::math_box::markdown_text(&what_text(&r.what)),
+                readable(r.worst_ulps, 3),
+                readable(r.worst_n, 4),
+                super::math_box::markdown_text(&failures_text(&r.failures))
             );
         }
         s.push('\n');

@@ -87,6 +87,91 @@ fn scientific(v: f64, sig: usize) -> (String, i32) {
     )
 }
 
+/// A figure for a reader: `0.846`, `48.98`, `7.20·10³`, `10⁵` (a power of ten alone), with `sig`
+/// significant digits; scientific outside [0.01, 10⁴).
+///
+/// ```
+/// use brdfnorm::report::studies::readable;
+/// assert_eq!(readable(0.8457, 3), "0.846");
+/// assert_eq!(readable(48.97788193684461, 4), "48.98");
+/// assert_eq!(readable(7197.0, 3), "7197");
+/// assert_eq!(readable(1.217e29, 3), "1.22·10²⁹");
+/// assert_eq!(readable(1e5, 3), "10⁵");
+/// assert_eq!(readable(-6.0, 3), "−6");
+/// assert_eq!(readable(0.0, 3), "0");
+/// ```
+pub fn readable(v: f64, sig: usize) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    if !v.is_finite() {
+        return "NaN".into();
+    }
+    let (m, e) = scientific(v, sig);
+    let out = if (0.01..1e4).contains(&v.abs()) {
+        // Positional, trailing zeros of the fraction dropped.
+        let decimals = (sig as i32 - 1 - e).max(0) as usize;
+        let t = format!("{:.*}", decimals, v);
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    } else {
+        let mant = m.trim_start_matches('+');
+        let mant = if mant.contains('.') {
+            mant.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mant
+        };
+        match mant {
+            "1" => format!("10{}", superscript(e)),
+            "-1" => format!("-10{}", superscript(e)),
+            _ => format!("{mant}·10{}", superscript(e)),
+        }
+    };
+    out.replacen('-', "−", 1)
+}
+
+/// What a stability row computes, in words: its formula, or its method's rung.
+pub fn what_text(w: &crate::study::stability::What) -> String {
+    use crate::study::stability::What;
+    match w {
+        What::Formula(f) => (*f).to_string(),
+        What::Intervals(k) => format!("{k} intervals"),
+        What::Nodes(k) => format!("{k} nodes"),
+        What::SamplesPowerOfTen(k) => {
+            format!("10{} samples, cosine-weighted", superscript(*k as i32))
+        }
+        What::TolerancePowerOfTen(k) => format!("tolerance 10{}", superscript(-(*k as i32))),
+    }
+}
+
+/// Where a stability row fails, in words: each range of n with its reason, ranges of one reason
+/// together, or "none".
+pub fn failures_text(failures: &[crate::study::stability::Failure]) -> String {
+    let mut by_reason: Vec<(&str, Vec<String>)> = Vec::new();
+    for f in failures {
+        let range = if f.from == f.to {
+            format!("n = {}", readable(f.from, 3))
+        } else {
+            format!("{} ≤ n ≤ {}", readable(f.from, 3), readable(f.to, 3))
+        };
+        match by_reason.iter_mut().find(|(r, _)| *r == f.reason) {
+            Some((_, v)) => v.push(range),
+            None => by_reason.push((&f.reason, vec![range])),
+        }
+    }
+    if by_reason.is_empty() {
+        return "none".into();
+    }
+    by_reason
+        .iter()
+        .map(|(r, ranges)| format!("{}: {r}", ranges.join(" and ")))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
 fn superscript(e: i32) -> String {
     const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     let mut s = String::new();

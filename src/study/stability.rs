@@ -229,7 +229,7 @@ pub struct Row {
     /// The source's label.
     pub source: String,
     /// The formula (forms) or the rung (methods).
-    pub what: String,
+    pub what: What,
     /// Maximum error in ulps per range of [`RANGES`] (None where no sample falls).
     pub max_ulps: Vec<Option<f64>>,
     /// The largest error over the whole sweep and where.
@@ -238,6 +238,22 @@ pub struct Row {
     pub worst_n: f64,
     /// Runs that lose more than half the format's digits.
     pub failures: Vec<Failure>,
+}
+
+/// What a row computes: a form's formula, or the rung of a method.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum What {
+    /// A form of F(n): its formula, or how it is evaluated.
+    Formula(&'static str),
+    /// Simpson's rule with this many intervals.
+    Intervals(u64),
+    /// Gauss–Legendre with this many nodes.
+    Nodes(u64),
+    /// Cosine-weighted Monte Carlo with 10^k samples.
+    SamplesPowerOfTen(u64),
+    /// An adaptive rule with tolerance 10^(−k).
+    TolerancePowerOfTen(u64),
 }
 
 /// Half the digits of the format, in ulps: 2^(bits/2).
@@ -333,14 +349,14 @@ pub fn summarize(samples: &[Sample]) -> Vec<Row> {
                 f.reason = reason(lobe, source, f.from, f.to);
             }
             let what = match source {
-                Source::Form(f, _) => f.formula(lobe).to_string(),
+                Source::Form(f, _) => What::Formula(f.formula(lobe)),
                 Source::Method(m) => {
                     let rung = METHODS.iter().find(|x| x.0 == m).map_or(0, |x| x.1);
                     match m {
-                        Method::Simpson => format!("{rung} intervals"),
-                        Method::GaussLegendre => format!("k = {rung}"),
-                        Method::MonteCarloCosine => format!("10^{rung} samples, cosine-weighted"),
-                        _ => format!("tol 1e-{rung}"),
+                        Method::Simpson => What::Intervals(rung),
+                        Method::GaussLegendre => What::Nodes(rung),
+                        Method::MonteCarloCosine => What::SamplesPowerOfTen(rung),
+                        _ => What::TolerancePowerOfTen(rung),
                     }
                 }
             };
