@@ -327,22 +327,6 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         certificate: Option<PathBuf>,
     },
-    /// Re-verify certificates of symbolic verdicts with the small independent checker, which
-    /// shares no code with the symbolic kernel: each integral's antiderivative by differentiation,
-    /// each substitution, both sides as exact functions of n, and the claimed domain.
-    #[command(after_help = "Examples:
-  brdfnorm derive blinn-phong-brdf --certificate bp.json && brdfnorm certify bp.json
-  brdfnorm certify certs/*.json --json
-
-Exit status: 0 every certificate accepted, 1 a fact rejected or an internal failure, 2 a file
-that is not a certificate (the others are still checked).")]
-    Certify {
-        /// Certificate files ('-' reads standard input).
-        #[arg(required = true)]
-        files: Vec<PathBuf>,
-        #[command(flatten)]
-        json: Json,
-    },
     /// Check derivations written in the .deriv format, LaTeX or Markdown, line by line: each line
     /// must equal the one before it (symbolically when both are in the kernel's class, else exactly
     /// per integer n, else numerically), and the first false step is reported with a witness n.
@@ -380,6 +364,22 @@ that is not a certificate (the others are still checked).")]
         /// 'integer >= 0'.
         #[arg(long, allow_hyphen_values = true)]
         domain: Option<String>,
+    },
+    /// Re-verify certificates of symbolic verdicts with the small independent checker, which
+    /// shares no code with the symbolic kernel: each integral's antiderivative by differentiation,
+    /// each substitution, both sides as exact functions of n, and the claimed domain.
+    #[command(after_help = "Examples:
+  brdfnorm derive blinn-phong-brdf --certificate bp.json && brdfnorm certify bp.json
+  brdfnorm certify certs/*.json --json
+
+Exit status: 0 every certificate accepted, 1 a fact rejected or an internal failure, 2 a file
+that is not a certificate (the others are still checked).")]
+    Certify {
+        /// Certificate files ('-' reads standard input).
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        #[command(flatten)]
+        json: Json,
     },
     /// Time every way of computing J(n) = ∫₀¹ f(t) dt — the quadrature rules along their cost
     /// ladders, the exact route and the closed form — and score the correct digits; write CSV,
