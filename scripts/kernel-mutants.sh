@@ -3,8 +3,10 @@
 # below changes one line of src/symbolic/. For each it reports whether the kernel's verdicts on
 # the four built-in derivations change (`derive --format json` against the unmutated build),
 # whether the kernel's test suite kills it, and whether the checker (`certify` on the
-# certificates the mutated kernel writes) rejects them. The run fails if a mutant changes a
-# verdict and neither the suite nor the checker catches it.
+# certificates the mutated kernel writes) rejects them; `refutes` counts the true steps the mutant
+# marks false (a false ✗ — no certificate carries a refuted step, so that is the suite's to
+# catch). The run fails if a mutant changes a verdict and neither the suite nor the checker
+# catches it.
 #
 # Usage: scripts/kernel-mutants.sh        (a few minutes per mutant: builds and three test files)
 set -euo pipefail
@@ -70,7 +72,7 @@ certified() {
 
 verdicts > "$backup/baseline"
 count=$((${#MUTANTS[@]} / 4)) changed=0 by_suite=0 by_checker=0 missed=0
-printf '%-9s %-8s %-8s %s\n' verdicts suite checker mutant
+printf '%-9s %-8s %-8s %-8s %s\n' verdicts refutes suite checker mutant
 for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   file=${MUTANTS[i]} from=${MUTANTS[i + 1]} to=${MUTANTS[i + 2]} what=${MUTANTS[i + 3]}
   grep -qxF -- "$from" "$file" || { echo "kernel-mutants: line not found in $file: $from" >&2; exit 2; }
@@ -80,11 +82,13 @@ for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   grep -qxF -- "$to" "$file" || { echo "kernel-mutants: mutant not applied in $file: $to" >&2; exit 2; }
   rm -f "$backup"/*.json
   if ! verdicts > "$backup/mutant"; then
-    printf '%-9s %-8s %-8s %s\n' '-' '-' '-' "$what (does not build)"
+    printf '%-9s %-8s %-8s %-8s %s\n' '-' '-' '-' '-' "$what (does not build)"
     restore
     continue
   fi
   v=same s=survived c=accepted
+  # Steps the mutant refutes: true steps marked false (a false ✗, which no certificate carries).
+  x=$(grep -c '"holds": false' "$backup/mutant" || true)
   cmp -s "$backup/baseline" "$backup/mutant" || { v=changed; changed=$((changed + 1)); }
   if ! cargo test --release --quiet --test derivations --test symbolic_algebra --test typeset_round_trip >/dev/null 2>&1; then
     s=killed; by_suite=$((by_suite + 1))
@@ -94,7 +98,7 @@ for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   if [ "$v" = changed ] && [ "$s" = survived ] && [ "$c" = accepted ]; then
     missed=$((missed + 1))
   fi
-  printf '%-9s %-8s %-8s %s\n' "$v" "$s" "$c" "$what"
+  printf '%-9s %-8s %-8s %-8s %s\n' "$v" "$x" "$s" "$c" "$what"
   restore
 done
 echo "kernel-mutants: $count mutants, $changed change a verdict, $by_suite killed by the suite, $by_checker rejected by the checker, $missed changed and caught by neither"
