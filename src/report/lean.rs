@@ -296,7 +296,7 @@ pub fn file(certs: &[Certificate]) -> (String, usize) {
                 sorries += 1;
                 let _ = writeln!(
                     body,
-                    "  sorry -- integrals: the facts above, re-verified by `brdfnorm certify`\n"
+                    "  sorry -- the facts above, re-verified by `brdfnorm certify`\n"
                 );
             }
         }
@@ -304,7 +304,7 @@ pub fn file(certs: &[Certificate]) -> (String, usize) {
     }
     let _ = writeln!(
         s,
-        "-- {} theorems, {sorries} left as sorry (they hold integrals).\n",
+        "-- {} theorems, {sorries} left as sorry (an integral, a bracket or a power of two).\n",
         certs.iter().map(|c| c.steps.len()).sum::<usize>()
     );
     s.push_str(&body);
