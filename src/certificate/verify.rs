@@ -130,11 +130,13 @@ pub(super) fn eval(node: &Node, cx: &mut Conditions) -> Result<Value> {
         Node::Bracket { var, f, lo, hi } => {
             let f = integrand(f, var)?;
             cx.facts += 1;
-            let fact = format!("the bracket [·]_{lo}^{hi} in {var}");
-            let at = |b: &str, cx: &mut Conditions| {
-                f.at(b, &mut cx.positive).or_else(|r| fail(&fact, r))
-            };
-            at(hi, cx)?.add(&at(lo, cx)?.neg())
+            difference(
+                &f,
+                lo,
+                hi,
+                &format!("the bracket [·]_{lo}^{hi} in {var}"),
+                cx,
+            )?
         }
         Node::Hemisphere { lobe, proof } => {
             let f = integrand(lobe, "θ")?;
@@ -146,6 +148,12 @@ pub(super) fn eval(node: &Node, cx: &mut Conditions) -> Result<Value> {
             two_pi().mul(&integral(&f, "θ", "0", "π/2", proof, cx)?)
         }
     })
+}
+
+/// F(hi) − F(lo), with the conditions the evaluation at the bounds needs.
+fn difference(f: &Integrand, lo: &str, hi: &str, fact: &str, cx: &mut Conditions) -> Result<Value> {
+    let mut at = |b: &str| f.at(b, &mut cx.positive).or_else(|r| fail(fact, r));
+    Ok(at(hi)?.add(&at(lo)?.neg()))
 }
 
 /// cos at a bound of θ, as a bound of t.
@@ -197,10 +205,7 @@ fn integral(
             if !d.same(f) {
                 return fail(fact, "the antiderivative's derivative is not the integrand");
             }
-            let at = |b: &str, cx: &mut Conditions| {
-                a.at(b, &mut cx.positive).or_else(|r| fail(&fact, r))
-            };
-            Ok(at(hi, cx)?.add(&at(lo, cx)?.neg()))
+            difference(&a, lo, hi, &fact, cx)
         }
         Proof::CosSubstitution {
             g,

@@ -143,26 +143,18 @@ fn lean_var(v: &str) -> &'static str {
     if v == "θ" { "θ" } else { "t" }
 }
 
+/// The nodes' terms joined by an operator, in parentheses.
+fn joined(nodes: &[Node], op: &str, facts: &mut Vec<String>) -> String {
+    let parts: Vec<String> = nodes.iter().map(|t| side(t, facts)).collect();
+    format!("({})", parts.join(op))
+}
+
 /// The side as a Lean term; `facts` collects the certificate's proofs as comment lines.
 fn side(n: &Node, facts: &mut Vec<String>) -> String {
     match n {
         Node::Constant { value } => constant(value),
-        Node::Sum { terms } => format!(
-            "({})",
-            terms
-                .iter()
-                .map(|t| side(t, facts))
-                .collect::<Vec<_>>()
-                .join(" + ")
-        ),
-        Node::Product { factors } => format!(
-            "({})",
-            factors
-                .iter()
-                .map(|t| side(t, facts))
-                .collect::<Vec<_>>()
-                .join(" * ")
-        ),
+        Node::Sum { terms } => joined(terms, " + ", facts),
+        Node::Product { factors } => joined(factors, " * ", facts),
         Node::Quotient { num, den } => format!("({} / {})", side(num, facts), side(den, facts)),
         Node::Negation { of } => format!("(-{})", side(of, facts)),
         Node::Named { value, .. } => side(value, facts),

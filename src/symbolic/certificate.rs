@@ -87,24 +87,14 @@ fn antiderivative_t(f: &Integrand) -> Result<Integrand, OutOfClass> {
         if p.keys().any(|a| !matches!(a, Atom::T | Atom::HalfOnePlusT)) {
             return Err(OutOfClass("a θ atom in an integrand in t".into()));
         }
-        let one = Integrand::monomial(Var::T, c.clone(), &[]);
         let term = match (e1, e3) {
-            (_, None) | (None, _) => {
-                let mono = Integrand::monomial(
-                    Var::T,
-                    c.clone(),
-                    &p.iter().map(|(a, e)| (*a, e.clone())).collect::<Vec<_>>(),
-                );
-                if p.is_empty() {
-                    one.mul(&Integrand::monomial(
-                        Var::T,
-                        Closed::int(1),
-                        &[(Atom::T, Affine::constant(1))],
-                    ))
-                } else {
-                    mono.antiderivative(&mut Sides::new())?
-                }
-            }
+            // One atom or none: the kernel's power rule (a constant integrates to c·t).
+            (_, None) | (None, _) => Integrand::monomial(
+                Var::T,
+                c.clone(),
+                &p.iter().map(|(a, e)| (*a, e.clone())).collect::<Vec<_>>(),
+            )
+            .antiderivative(&mut Sides::new())?,
             (Some(k), Some(e)) => {
                 let k = k
                     .as_constant()
