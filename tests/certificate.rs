@@ -1,6 +1,8 @@
-//! The independent checker accepts the certificates of the four built-in derivations and rejects
-//! each kind of corrupted fact at that fact: an antiderivative off by a constant factor, a
-//! Jacobian's sign, a bound's image, a dropped side condition, a changed coefficient.
+//! The independent checker accepts the certificates of the four built-in derivations and of every
+//! step `check` proves for all n in the examples and the corpus, and rejects each kind of
+//! corrupted fact at that fact: an antiderivative off by a constant factor or with a changed
+//! power, a Jacobian's sign, a bound's image, a map that turns, a base that is not positive, a
+//! dropped side condition, a changed coefficient, a wrong bracket.
 
 use brdfnorm::certificate::format::{Certificate, Node, Proof};
 use brdfnorm::certificate::{CertificateError, check};
@@ -59,7 +61,7 @@ fn mutate_proof(
 fn antiderivative(p: &mut Proof) -> &mut Vec<brdfnorm::certificate::format::Monomial> {
     match p {
         Proof::Antiderivative { antiderivative } => antiderivative,
-        Proof::CosSubstitution { then, .. } => antiderivative(then),
+        Proof::Substitution { then, .. } => antiderivative(then),
     }
 }
 
@@ -98,59 +100,62 @@ fn an_antiderivative_off_by_a_constant_factor_is_rejected_at_its_integral() {
 #[test]
 fn a_jacobian_with_the_wrong_sign_is_rejected_at_the_substitution() {
     let mut c = certificate(Lobe::BlinnPhongBrdf);
-    let step = mutate_proof(
-        &mut c,
-        &|p| matches!(p, Proof::CosSubstitution { .. }),
-        &|p| {
-            if let Proof::CosSubstitution { g, .. } = p {
-                for m in g {
-                    for t in &mut m.c {
-                        for x in &mut t.num {
-                            *x = match x.strip_prefix('-') {
-                                Some(r) => r.to_string(),
-                                None => format!("-{x}"),
-                            };
-                        }
+    let step = mutate_proof(&mut c, &|p| matches!(p, Proof::Substitution { .. }), &|p| {
+        if let Proof::Substitution { g, .. } = p {
+            for m in g {
+                for t in &mut m.c {
+                    for x in &mut t.num {
+                        *x = match x.strip_prefix('-') {
+                            Some(r) => r.to_string(),
+                            None => format!("-{x}"),
+                        };
                     }
                 }
             }
-        },
-    );
+        }
+    });
     let (at, fact, reason) = rejected(&c);
     assert_eq!(at, step);
     assert!(fact.contains("dθ"), "{fact}");
-    assert!(reason.contains("g(cos θ)"), "{reason}");
+    assert!(reason.contains("g(u)·u′"), "{reason}");
 }
 
 #[test]
 fn a_wrong_image_of_a_bound_is_rejected() {
     let mut c = certificate(Lobe::BlinnPhong);
-    let step = mutate_proof(
-        &mut c,
-        &|p| matches!(p, Proof::CosSubstitution { .. }),
-        &|p| {
-            if let Proof::CosSubstitution { t_lo, .. } = p {
-                *t_lo = "0".into();
-            }
-        },
-    );
+    let step = mutate_proof(&mut c, &|p| matches!(p, Proof::Substitution { .. }), &|p| {
+        if let Proof::Substitution { z_lo, .. } = p {
+            *z_lo = "0".into();
+        }
+    });
     let (at, _, reason) = rejected(&c);
     assert_eq!(at, step);
-    assert!(reason.contains("cos maps the bounds"), "{reason}");
+    assert!(
+        reason.contains("maps the bound 0 elsewhere than 0"),
+        "{reason}"
+    );
 }
 
 #[test]
 fn a_dropped_side_condition_is_rejected() {
-    // The factor of Blinn–Phong's BRDF lobe has the denominator 8π(n + 2^(−n/2)), zero at −2
-    // and −4: dropping −4 from the last step's exclusions leaves a zero unaccounted for.
+    // Blinn–Phong's BRDF lobe integrates to power-rule values over n + 2 and n + 4: a step that
+    // holds such a value and drops −4 from its exclusions leaves a zero unaccounted for.
     let mut c = certificate(Lobe::BlinnPhongBrdf);
-    let last = c.steps.last_mut().unwrap();
-    assert_eq!(last.domain.excluded, ["-2", "-4"]);
-    last.domain.excluded.retain(|x| x != "-4");
-    let step = last.step;
+    let s = c
+        .steps
+        .iter_mut()
+        .find(|s| s.domain.excluded == ["-2", "-4"])
+        .unwrap();
+    s.domain.excluded.retain(|x| x != "-4");
+    let step = s.step;
     let (at, fact, reason) = rejected(&c);
     assert_eq!((at, fact.as_str()), (step, "a denominator"));
-    assert!(reason.contains("may vanish"), "{reason}");
+    assert!(reason.contains("vanishes at n = -4"), "{reason}");
+    // The last step's sides are undefined, as written, at −2 and −4 (0/0): where a side is
+    // undefined the step claims nothing, so its exclusions there are not needed.
+    let mut c = certificate(Lobe::BlinnPhongBrdf);
+    c.steps.last_mut().unwrap().domain.excluded.clear();
+    assert!(check(&c).is_ok());
     // Phong's integrals converge for n > −1 only: a claim for all n is rejected.
     let mut c = certificate(Lobe::Phong);
     let s = c
@@ -227,5 +232,212 @@ fn the_lean_export_states_every_certified_step() {
         );
     }
     assert!(!lean.contains('«'), "an atom without a Lean name");
-    assert!(lean.contains("∫ t in (0 : ℝ)..(1 : ℝ)") && lean.contains("Real.pi / 2"));
+    assert!(lean.contains("∫ t in (0 : ℝ)..(1 : ℝ)") && lean.contains("((1/2 : ℝ) * Real.pi)"));
+}
+
+fn user_certificate(path: &str) -> Certificate {
+    use brdfnorm::derivation::{document, file, user};
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
+    let bytes = std::fs::read(&p).unwrap();
+    let kind = document::Kind::of_path(path);
+    let parsed = file::parse_document(&bytes, kind, None).unwrap();
+    let mut opt = user::Options::new((0, 4), 15);
+    opt.seed = 1;
+    user::certificate(&user::check_file_with(path, &parsed, &opt))
+}
+
+/// Every step of the examples and of both corpora that `check` shows proved for all n carries a
+/// certificate, and the checker accepts every one; the only steps not carried are lines
+/// identical as written to the line before that the kernel cannot read (nothing to re-derive).
+#[test]
+fn every_symbolic_verdict_of_the_examples_and_the_corpus_is_certified_and_accepted() {
+    use std::process::Command;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["examples/derivations", "tests/corpus", "tests/corpus/real"] {
+        for e in std::fs::read_dir(root.join(dir)).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_file() && p.file_name().is_some_and(|n| n != "SOURCES.md") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    assert!(files.len() >= 90, "{} files", files.len());
+    let dir = std::env::temp_dir().join(format!("brdfnorm-certs-{}", std::process::id()));
+    let o = Command::new(env!("CARGO_BIN_EXE_brdfnorm"))
+        .arg("check")
+        .args(&files)
+        .args([
+            "--seed",
+            "1",
+            "--n",
+            "0..=4",
+            "--digits",
+            "15",
+            "--skip-unreadable",
+            "--json",
+        ])
+        .arg("--certificate")
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let reports: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let mut proved = 0;
+    let mut out_of_class = std::collections::BTreeSet::new();
+    for f in reports.as_array().unwrap() {
+        for l in f["lines"].as_array().unwrap() {
+            if l["verdict"]["verdict"] == "holds" && l["verdict"]["strength"] == "symbolic" {
+                proved += 1;
+                if l["in_class"] == false {
+                    let name = std::path::Path::new(f["path"].as_str().unwrap());
+                    out_of_class.insert((
+                        name.file_name().unwrap().to_owned(),
+                        l["line"].as_u64().unwrap(),
+                    ));
+                }
+            }
+        }
+    }
+    let (mut steps, mut uncertified) = (0, 0);
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        let c: Certificate = serde_json::from_slice(&std::fs::read(&p).unwrap()).unwrap();
+        let ok = check(&c).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+        steps += ok.steps;
+        uncertified += ok.uncertified;
+        for u in &c.uncertified {
+            let name = p
+                .file_name()
+                .unwrap()
+                .to_string_lossy()
+                .replace(".cert.json", "");
+            assert!(
+                out_of_class.contains(&(name.clone().into(), u.step as u64)),
+                "{name}: line {} is not carried: {}",
+                u.step,
+                u.reason
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(proved >= 300, "{proved} symbolic verdicts");
+    assert_eq!(steps + uncertified, proved);
+    assert!(uncertified <= out_of_class.len());
+}
+
+/// The first integral node of a certificate's steps, with the step's number.
+fn first_integral(c: &mut Certificate) -> (usize, &mut Node) {
+    fn find(n: &mut Node) -> Option<&mut Node> {
+        match n {
+            Node::Integral { .. } => Some(n),
+            Node::Sum { terms: v } | Node::Product { factors: v } => v.iter_mut().find_map(find),
+            Node::Quotient { num, den } => find(num).or_else(move || find(den)),
+            Node::Negation { of } | Node::Named { value: of, .. } => find(of),
+            _ => None,
+        }
+    }
+    c.steps
+        .iter_mut()
+        .find_map(|s| {
+            let step = s.step;
+            find(&mut s.lhs)
+                .or_else(|| find(&mut s.rhs))
+                .map(|n| (step, n))
+        })
+        .expect("an integral")
+}
+
+#[test]
+fn a_user_chains_wrong_antiderivative_is_rejected_at_its_line() {
+    // A substitution u = (1 + cos θ)/2 route, integrals in u and in θ.
+    let mut c = user_certificate("tests/corpus/ok-blinn-phong-nocos-u.tex");
+    assert!(check(&c).is_ok());
+    let (step, n) = first_integral(&mut c);
+    let Node::Integral {
+        proof: Proof::Antiderivative { antiderivative },
+        ..
+    } = n
+    else {
+        panic!("a user integral is proved by an antiderivative")
+    };
+    // One power's rate in n changed: F′ is no longer f.
+    let e = &mut antiderivative[0].factors[0].e[0];
+    *e = if e == "1" { "2".into() } else { "1".into() };
+    let (at, fact, reason) = rejected(&c);
+    assert_eq!(at, step);
+    assert!(fact.starts_with('∫'), "{fact}");
+    assert!(reason.contains("derivative"), "{reason}");
+}
+
+#[test]
+fn a_user_chains_wrong_bracket_is_rejected_at_its_line() {
+    let mut c = user_certificate("examples/derivations/phong.deriv");
+    assert!(check(&c).is_ok());
+    fn bracket(n: &mut Node) -> Option<&mut Vec<brdfnorm::certificate::format::Monomial>> {
+        match n {
+            Node::Bracket { f, .. } => Some(f),
+            Node::Sum { terms: v } | Node::Product { factors: v } => v.iter_mut().find_map(bracket),
+            Node::Quotient { num, den } => bracket(num).or_else(move || bracket(den)),
+            Node::Negation { of } | Node::Named { value: of, .. } => bracket(of),
+            _ => None,
+        }
+    }
+    let (step, f) = c
+        .steps
+        .iter_mut()
+        .find_map(|s| {
+            let step = s.step;
+            bracket(&mut s.rhs)
+                .or_else(|| bracket(&mut s.lhs))
+                .map(|f| (step, f))
+        })
+        .expect("a bracket");
+    // [2·F] for [F].
+    for m in f.iter_mut() {
+        let c = m.c.clone();
+        m.c.extend(c);
+    }
+    let (at, fact, reason) = rejected(&c);
+    assert_eq!((at, fact.as_str()), (step, "the two sides"));
+    assert!(reason.contains("differ"), "{reason}");
+}
+
+/// ∫₀¹ tⁿ dt = 1/(n + 1), n > −1, with the bounds and the map given as JSON.
+fn power_rule(lo: &str, hi: &str) -> String {
+    format!(
+        r#"{{"format": "brdfnorm-certificate", "version": 2, "derivation": "t",
+        "steps": [{{"step": 1, "subject": "I", "domain": {{"lower_bound": "-1", "excluded": []}},
+        "lhs": {{"node": "integral", "var": "t", "lo": "{lo}", "hi": "{hi}",
+          "f": [{{"c": [{{"num": ["1"]}}], "factors": [{{"of": "v", "a": "0", "b": "1", "e": ["1", "0"]}}]}}],
+          "proof": {{"by": "antiderivative", "antiderivative":
+            [{{"c": [{{"num": ["1"], "den": ["1", "1"]}}], "factors": [{{"of": "v", "a": "0", "b": "1", "e": ["1", "1"]}}]}}]}}}},
+        "rhs": {{"node": "constant", "value": [{{"num": ["1"], "den": ["1", "1"]}}]}}}}]}}"#
+    )
+}
+
+#[test]
+fn a_power_of_a_base_that_is_not_positive_between_the_bounds_is_rejected() {
+    let ok: Certificate = serde_json::from_str(&power_rule("0", "1")).unwrap();
+    assert_eq!(check(&ok).unwrap().steps, 1);
+    // From −1, tⁿ is not real for non-integer n: the claim is rejected at the integral.
+    let wrong: Certificate = serde_json::from_str(&power_rule("-1", "1")).unwrap();
+    let (at, fact, reason) = rejected(&wrong);
+    assert_eq!(at, 1);
+    assert!(fact.starts_with("∫_-1^1"), "{fact}");
+    assert!(reason.contains("not shown > 0"), "{reason}");
+}
+
+#[test]
+fn a_substitution_whose_map_turns_on_the_interval_is_rejected() {
+    // t = cos 4θ over [0, π/2] turns at π/4: the substitution rule is not applied there.
+    let mut c = certificate(Lobe::Phong);
+    let step = mutate_proof(&mut c, &|p| matches!(p, Proof::Substitution { .. }), &|p| {
+        if let Proof::Substitution { map, .. } = p {
+            map.k = "4".into();
+        }
+    });
+    let (at, _, reason) = rejected(&c);
+    assert_eq!(at, step);
+    assert!(reason.contains("not monotone"), "{reason}");
 }

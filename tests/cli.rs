@@ -884,3 +884,51 @@ fn derive_writes_a_certificate_that_certify_accepts_and_a_corrupted_one_it_rejec
     ]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// `check --certificate DIR` writes one certificate per file, named after it, that `certify`
+/// accepts; a DIR that is a file is refused before any work (exit 2, one line).
+#[test]
+fn check_writes_a_certificate_per_file_that_certify_accepts() {
+    let dir = tempfile::tempdir().unwrap();
+    let certs = dir.path().join("certs");
+    let root = env!("CARGO_MANIFEST_DIR");
+    let phong = format!("{root}/examples/derivations/phong.deriv");
+    let post = format!("{root}/tests/corpus/ok-phong-blog.md");
+    let o = brdfnorm(&[
+        "check",
+        &phong,
+        &post,
+        "--certificate",
+        certs.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let mut names: Vec<String> = std::fs::read_dir(&certs)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["ok-phong-blog.md.cert.json", "phong.deriv.cert.json"]
+    );
+    let paths: Vec<String> = names
+        .iter()
+        .map(|n| certs.join(n).to_string_lossy().into_owned())
+        .collect();
+    let mut args = vec!["certify", "--json"];
+    args.extend(paths.iter().map(String::as_str));
+    let o = brdfnorm(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(r.as_array().unwrap().iter().all(|x| x["accepted"] == true));
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let o = brdfnorm(&["check", &phong, "--certificate", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.starts_with("brdfnorm: ") && err.lines().count() == 1,
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
+}

@@ -202,20 +202,27 @@ impl Value {
             .fold(ExpPoly::poly(Poly::constant(q(1))), |a, d| a.mul(d))
     }
     pub(super) fn add(&self, o: &Value) -> Value {
-        // Identical denominators (the common case: terms of one sum) are not multiplied again.
-        if self.den == o.den {
-            return Value {
-                num: self.num.add(&o.num),
-                den: self.den.clone(),
-            };
+        // Over the least common list of denominator factors (a factor common to both is kept
+        // once), so that a sum does not gain zeros its terms do not have.
+        let mut pool = self.den.clone();
+        let (mut den, mut num_o) = (self.den.clone(), o.num.clone());
+        let mut num_s = self.num.clone();
+        for d in &o.den {
+            match pool.iter().position(|x| x == d) {
+                Some(i) => {
+                    pool.remove(i);
+                }
+                None => {
+                    num_s = num_s.mul(d);
+                    den.push(d.clone());
+                }
+            }
         }
-        let mut den = self.den.clone();
-        den.extend(o.den.iter().cloned());
+        for d in &pool {
+            num_o = num_o.mul(d);
+        }
         Value {
-            num: self
-                .num
-                .mul(&o.den_product())
-                .add(&o.num.mul(&self.den_product())),
+            num: num_s.add(&num_o),
             den,
         }
     }
@@ -249,37 +256,4 @@ impl Value {
             .add(&self.den_product().mul(&o.num).neg())
             .is_zero()
     }
-}
-
-/// Whether the factor vanishes at the rational n: its terms grouped by the fractional part of
-/// their power of two, since 2^(j/m) for 0 ≤ j < m are linearly independent over Q.
-pub(super) fn vanishes_at(d: &ExpPoly, n: &Q) -> bool {
-    let mut classes: BTreeMap<(i64, Q), Q> = BTreeMap::new();
-    for (b, p) in &d.0 {
-        let e = &b.two_a * n + &b.two_b;
-        let fl = e.floor();
-        let (_, k) = Basis::new(0, Q::zero(), fl.clone());
-        let frac = e - fl;
-        *classes.entry((b.pi, frac)).or_insert_with(Q::zero) += p.eval(n) * k;
-    }
-    classes.values().all(Zero::is_zero)
-}
-
-/// An upper bound on the number of real zeros of the factor, counted with multiplicity: for
-/// Σ pᵢ(n)·2^(kᵢ·n) with distinct rates kᵢ, Σ (deg pᵢ + 1) − 1 (Rolle's theorem applied to the
-/// exponential polynomial, one derivative per removed term). Terms with one rate but different
-/// powers of π are independent over the rationals only as numbers, not as functions, so π is
-/// taken as a common factor: a factor with two powers of π gets no bound.
-pub(super) fn zero_bound(d: &ExpPoly) -> Option<usize> {
-    let pi = d.0.keys().next()?.pi;
-    let mut rates: BTreeMap<&Q, usize> = BTreeMap::new();
-    for (b, p) in &d.0 {
-        if b.pi != pi {
-            return None;
-        }
-        // Terms of one rate and different constant parts share the rate: degree adds up.
-        let e = rates.entry(&b.two_a).or_insert(0);
-        *e = (*e).max(p.degree() + 1);
-    }
-    Some(rates.values().sum::<usize>() - 1)
 }

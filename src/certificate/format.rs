@@ -1,15 +1,13 @@
 //! The certificate's file format (JSON, docs/certificate.md): what a symbolic verdict used, named
 //! by mathematics only — numbers, polynomials, integrands, antiderivatives, substitutions.
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Serialize};
 
 /// The `format` field of every certificate.
 pub const FORMAT: &str = "brdfnorm-certificate";
 
 /// The schema version this checker reads.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 
 /// The certificate of one derivation: a proof for each step proved for all n.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -84,15 +82,43 @@ fn zero_affine() -> [String; 2] {
 /// A constant in n: a sum of terms.
 pub type Constant = Vec<Term>;
 
-/// c·Π atomᵉ, e = [a, b] for a·n + b; atoms `t`, `(1+t)/2`, `cos θ`, `sin θ`, `(1+cos θ)/2`,
-/// `cos(θ/2)`.
+/// The base of a factor in the integral's variable v: a + b·v (`of` = `"v"`), a + b·cos(k·v)
+/// (`"cos"`) or a + b·sin(k·v) (`"sin"`); a, b, k rationals.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Base {
+    /// `v`, `cos` or `sin`.
+    pub of: String,
+    /// a.
+    pub a: String,
+    /// b.
+    pub b: String,
+    /// k (1 for `v`).
+    #[serde(default = "one")]
+    pub k: String,
+}
+
+fn one() -> String {
+    "1".into()
+}
+
+/// base^e, e = [a, b] for a·n + b.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Factor {
+    /// The base.
+    #[serde(flatten)]
+    pub base: Base,
+    /// The exponent.
+    pub e: [String; 2],
+}
+
+/// c·Π factor.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Monomial {
     /// The coefficient.
     pub c: Constant,
-    /// Each atom's exponent.
+    /// The factors.
     #[serde(default)]
-    pub pow: BTreeMap<String, [String; 2]>,
+    pub factors: Vec<Factor>,
 }
 
 /// A sum of monomials in one variable.
@@ -136,7 +162,7 @@ pub enum Node {
         /// The value.
         value: Box<Node>,
     },
-    /// ∫_lo^hi f d(var), var `t` or `θ`, bounds `0`, `1`, `π/2`.
+    /// ∫_lo^hi f d(var). A bound is `a`, `a+b·√2` (a, b rationals) or `r·π` (an angle).
     Integral {
         /// The variable.
         var: String,
@@ -186,16 +212,20 @@ pub enum Proof {
         /// F.
         antiderivative: Integrand,
     },
-    /// t = cos θ (dt = −sin θ dθ): f(θ) = g(cos θ)·(−sin θ), so ∫_a^b f dθ = ∫_{cos a}^{cos b}
-    /// g dt, proved by `then`.
-    CosSubstitution {
-        /// g, in t.
+    /// z = u(v) with u = `map` (its factors' bases, exponent 1) monotone on the interval:
+    /// f(v) = g(u(v))·u′(v), so ∫_lo^hi f dv = ∫_{u(lo)}^{u(hi)} g dz, proved by `then`.
+    Substitution {
+        /// u, a base in v.
+        map: Base,
+        /// The new variable's name.
+        var: String,
+        /// g, in the new variable (bases of kind `v`).
         g: Integrand,
-        /// cos a, the image of the lower bound.
-        t_lo: String,
-        /// cos b, the image of the upper bound.
-        t_hi: String,
-        /// The proof of the integral in t.
+        /// u(lo), the image of the lower bound.
+        z_lo: String,
+        /// u(hi), the image of the upper bound.
+        z_hi: String,
+        /// The proof of the integral in z.
         then: Box<Proof>,
     },
 }

@@ -1,57 +1,247 @@
-//! Integrands as the checker reads them: sums of c(n)·Π atomᵉ⁽ⁿ⁾ in t or θ, with a normal form for
-//! comparing two of them, differentiation in t, the substitution t = cos θ and the values of the
-//! atoms at the bounds.
+//! Integrands as the checker reads them: sums of c(n)·Π baseᵉ⁽ⁿ⁾ in one variable v, each base
+//! a + b·v, a + b·cos(kv) or a + b·sin(kv); their derivative, their pull-back by a substitution,
+//! a normal form for comparing two of them, their values at the bounds, and the sign of a base
+//! between two bounds.
 
+use std::cmp::Ordering;
 use std::collections::BTreeMap;
 
-use num_traits::{One, Signed, Zero};
+use num_bigint::BigInt;
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use super::algebra::{Basis, ExpPoly, Poly, Q, Value, q};
 
-/// A factor raised to an exponent affine in n.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Atom {
-    T,
-    HalfOnePlusT,
-    Cos,
-    Sin,
-    HalfOnePlusCos,
-    CosHalf,
+fn half() -> Q {
+    Q::new(1.into(), 2.into())
 }
 
-impl Atom {
-    pub(super) fn parse(s: &str) -> Option<Atom> {
-        Some(match s {
-            "t" => Atom::T,
-            "(1+t)/2" => Atom::HalfOnePlusT,
-            "cos θ" => Atom::Cos,
-            "sin θ" => Atom::Sin,
-            "(1+cos θ)/2" => Atom::HalfOnePlusCos,
-            "cos(θ/2)" => Atom::CosHalf,
-            _ => return None,
+/// What a base is affine in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Of {
+    V,
+    Cos,
+    Sin,
+}
+
+/// a + b·w with w = v, cos(kv) or sin(kv); b ≠ 0, k = 1 for v.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub struct Base {
+    pub of: Of,
+    pub a: Q,
+    pub b: Q,
+    pub k: Q,
+}
+
+impl std::fmt::Display for Base {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self.of {
+            Of::V => write!(f, "{} + {}·v", self.a, self.b),
+            Of::Cos => write!(f, "{} + {}·cos({}·v)", self.a, self.b, self.k),
+            Of::Sin => write!(f, "{} + {}·sin({}·v)", self.a, self.b, self.k),
+        }
+    }
+}
+
+impl std::fmt::Display for Point {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        match self {
+            Point::Plain(a, b) if b.is_zero() => write!(f, "{a}"),
+            Point::Plain(a, b) => write!(f, "{a}+{b}·√2"),
+            Point::Angle(r) if r.is_zero() => write!(f, "0"),
+            Point::Angle(r) => write!(f, "{r}·π"),
+        }
+    }
+}
+
+impl std::fmt::Display for Affine {
+    fn fmt(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        write!(f, "{}·n + {}", self.a, self.b)
+    }
+}
+
+/// A number a + b√2.
+type Surd = (Q, Q);
+
+/// A bound: a + b√2, or rπ for an angle.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Point {
+    Plain(Q, Q),
+    Angle(Q),
+}
+
+impl Point {
+    /// `a`, `a+b·√2` or `r·π`.
+    pub(super) fn parse(s: &str) -> Option<Point> {
+        let r = |x: &str| x.trim().parse::<Q>().ok();
+        if let Some(x) = s.strip_suffix("·π") {
+            return Some(Point::Angle(r(x)?));
+        }
+        Some(match s.split_once('+') {
+            Some((a, b)) => Point::Plain(r(a)?, r(b.strip_suffix("·√2")?)?),
+            None => Point::Plain(r(s)?, Q::zero()),
         })
     }
-    /// The variable the atom is a function of.
-    pub(super) fn var(self) -> &'static str {
-        match self {
-            Atom::T | Atom::HalfOnePlusT => "t",
-            _ => "θ",
+}
+
+/// cos(rπ) when it lies in Q(√2): r a multiple of 1/4 or of 1/3.
+fn cos_pi(r: &Q) -> Option<Surd> {
+    let x = r - (r / q(2)).floor() * q(2);
+    let (four, three) = (&x * q(4), &x * q(3));
+    if four.is_integer() {
+        let t = [
+            (1, 0),
+            (0, 1),
+            (0, 0),
+            (0, -1),
+            (-1, 0),
+            (0, -1),
+            (0, 0),
+            (0, 1),
+        ];
+        let (a, b) = t[four.to_integer().to_usize()?];
+        Some((q(a), half() * q(b)))
+    } else if three.is_integer() {
+        let t = [2, 1, -1, -2, -1, 1];
+        Some((half() * q(t[three.to_integer().to_usize()?]), Q::zero()))
+    } else {
+        None
+    }
+}
+
+fn sign(z: &Surd) -> Ordering {
+    let (sa, sb) = (z.0.cmp(&Q::zero()), z.1.cmp(&Q::zero()));
+    if sa == sb || sb == Ordering::Equal {
+        sa
+    } else if sa == Ordering::Equal {
+        sb
+    } else if &z.0 * &z.0 > q(2) * &z.1 * &z.1 {
+        sa
+    } else {
+        sb
+    }
+}
+
+/// j with c = 2^j, if c is a power of two.
+fn log2(c: &Q) -> Option<i64> {
+    let pow = |x: &BigInt| {
+        let k = x.bits().checked_sub(1)?;
+        (*x == BigInt::one() << k).then_some(i64::try_from(k).ok()?)
+    };
+    c.is_positive()
+        .then(|| Some(pow(c.numer())? - pow(c.denom())?))
+        .flatten()
+}
+
+fn two_pow(x: &Q, e: &Affine) -> Value {
+    let (basis, f) = Basis::new(0, x * &e.a, x * &e.b);
+    Value::of(ExpPoly::term(basis, Poly::constant(f)))
+}
+
+fn surd_value(z: &Surd) -> Value {
+    let (root, _) = Basis::new(0, Q::zero(), half());
+    let whole = ExpPoly::poly(Poly::constant(z.0.clone()));
+    Value::of(whole.add(&ExpPoly::term(root, Poly::constant(z.1.clone()))))
+}
+
+fn power(v: &Value, m: u32) -> Value {
+    (0..m).fold(Value::rational(q(1)), |acc, _| acc.mul(v))
+}
+
+/// zᵉ in the class: any z to a natural power, 2^(j/2) to any power.
+fn surd_pow(z: &Surd, e: &Affine) -> Option<Value> {
+    if let Some(m) = e.natural() {
+        return Some(power(&surd_value(z), m));
+    }
+    let (c, root) = match (z.0.is_zero(), z.1.is_zero()) {
+        (_, true) => (&z.0, Q::zero()),
+        (true, false) => (&z.1, half()),
+        _ => return None,
+    };
+    Some(two_pow(&(q(log2(c)?) + root), e))
+}
+
+impl Base {
+    fn unit(of: Of, k: &Q) -> Base {
+        Base {
+            of,
+            a: Q::zero(),
+            b: q(1),
+            k: k.clone(),
         }
     }
-    /// The atom's value at a bound: Some(0) for 0, Some(k) for 2^k (k = 0 is 1), None if the
-    /// bound is not one of the atom's special points.
-    fn at(self, bound: &str) -> Option<Option<Q>> {
-        let zero = Some(None);
-        let two = |k: Q| Some(Some(k));
-        match (self, bound) {
-            (Atom::T, "0") | (Atom::Cos, "π/2") | (Atom::Sin, "0") => zero,
-            (Atom::T, "1") | (Atom::HalfOnePlusT, "1") => two(Q::zero()),
-            (Atom::Cos, "0") | (Atom::HalfOnePlusCos, "0") | (Atom::CosHalf, "0") => two(Q::zero()),
-            (Atom::Sin, "π/2") => two(Q::zero()),
-            (Atom::HalfOnePlusT, "0") | (Atom::HalfOnePlusCos, "π/2") => two(q(-1)),
-            (Atom::CosHalf, "π/2") => two(Q::new(q(-1).to_integer(), 2.into())),
-            _ => None,
+    /// d/dv = c·w: (c, None) for a + b·v, (−bk, sin kv) and (bk, cos kv) for the others.
+    fn derivative(&self) -> (Q, Option<Base>) {
+        match self.of {
+            Of::V => (self.b.clone(), None),
+            Of::Cos => (-(&self.b * &self.k), Some(Base::unit(Of::Sin, &self.k))),
+            Of::Sin => (&self.b * &self.k, Some(Base::unit(Of::Cos, &self.k))),
         }
+    }
+    /// The argument of the cosine at a point, in multiples of π (sin x = cos(x − π/2)).
+    fn phase(&self, p: &Point) -> Option<Q> {
+        let r = match p {
+            Point::Angle(r) => r.clone(),
+            Point::Plain(x, y) if x.is_zero() && y.is_zero() => Q::zero(),
+            Point::Plain(..) => return None,
+        };
+        let shift = if self.of == Of::Sin {
+            half()
+        } else {
+            Q::zero()
+        };
+        Some(&self.k * r - shift)
+    }
+    /// The value at a point, when it lies in Q(√2).
+    fn at(&self, p: &Point) -> Option<Surd> {
+        let w = match (self.of, p) {
+            (Of::V, Point::Plain(x, y)) => (x.clone(), y.clone()),
+            (Of::V, Point::Angle(r)) if r.is_zero() => (Q::zero(), Q::zero()),
+            (Of::V, Point::Angle(_)) => return None,
+            _ => cos_pi(&self.phase(p)?)?,
+        };
+        Some((&self.a + &self.b * w.0, &self.b * w.1))
+    }
+    /// Whether the base is > 0 at every point strictly between lo and hi: ≥ 0 at both, and for
+    /// a cosine > 0 at each extremum ±1 inside (between them a + b·cos is monotone).
+    fn positive_between(&self, lo: &Point, hi: &Point) -> bool {
+        let (Some(x), Some(y)) = (self.at(lo), self.at(hi)) else {
+            return false;
+        };
+        if sign(&x).is_lt() || sign(&y).is_lt() {
+            return false;
+        }
+        if self.of == Of::V {
+            return sign(&x).is_gt() || sign(&y).is_gt();
+        }
+        self.extrema_between(lo, hi)
+            .is_some_and(|ms| ms.iter().all(|m| (&self.a + &self.b * m).is_positive()))
+    }
+    /// u(p) as a point of the new variable.
+    pub(super) fn image(&self, p: &Point) -> Option<Point> {
+        self.at(p).map(|(a, b)| Point::Plain(a, b))
+    }
+    /// Whether the base is monotone between the bounds: affine, or a cosine that does not turn.
+    pub(super) fn monotone_between(&self, lo: &Point, hi: &Point) -> bool {
+        self.of == Of::V || self.extrema_between(lo, hi).is_some_and(|m| m.is_empty())
+    }
+    /// cos at the multiples of π strictly between the phases at lo and hi (where it turns).
+    fn extrema_between(&self, lo: &Point, hi: &Point) -> Option<Vec<Q>> {
+        let (u0, u1) = (self.phase(lo)?, self.phase(hi)?);
+        let (u0, u1) = if u0 <= u1 { (u0, u1) } else { (u1, u0) };
+        if &u1 - &u0 > q(256) {
+            return None;
+        }
+        let mut m = u0.floor() + q(1);
+        let mut out = Vec::new();
+        while m < u1 {
+            out.push(if m.to_integer() % 2 == BigInt::zero() {
+                q(1)
+            } else {
+                q(-1)
+            });
+            m += q(1);
+        }
+        Some(out)
     }
 }
 
@@ -72,12 +262,6 @@ impl Affine {
             b: &self.b + &o.b,
         }
     }
-    fn scale(&self, k: &Q) -> Affine {
-        Affine {
-            a: &self.a * k,
-            b: &self.b * k,
-        }
-    }
     fn is_zero(&self) -> bool {
         self.a.is_zero() && self.b.is_zero()
     }
@@ -92,218 +276,348 @@ impl Affine {
     }
 }
 
-/// The exponents of a monomial's atoms (absent = 0).
-pub type Powers = BTreeMap<Atom, Affine>;
+/// The exponents of a monomial's bases (absent = 0).
+pub type Powers = BTreeMap<Base, Affine>;
 
-/// Σ c·Π atomᵉ: a sum of monomials with coefficients in the class.
+/// Σ c·Π baseᵉ.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Integrand(pub Vec<(Value, Powers)>);
 
 /// Why two integrands could not be compared, or a bound not evaluated.
 pub(super) type Failure = String;
 
+/// A polynomial in v, c = cos ψ and s = sin ψ with s² = 1 − c² (s of degree ≤ 1).
+type Trig = BTreeMap<(u32, u32, u32), Q>;
+
+fn t_mono(v: u32, c: u32, s: u32, x: Q) -> Trig {
+    Trig::from([((v, c, s), x)])
+}
+
+fn t_add(x: &Trig, y: &Trig, k: &Q) -> Trig {
+    let mut out = x.clone();
+    for (e, c) in y {
+        *out.entry(*e).or_insert_with(Q::zero) += c * k;
+    }
+    out.retain(|_, c| !c.is_zero());
+    out
+}
+
+fn t_mul(x: &Trig, y: &Trig) -> Trig {
+    let mut out = Trig::new();
+    let mut put = |e, p: Q| *out.entry(e).or_insert_with(Q::zero) += p;
+    for ((v1, c1, s1), x1) in x {
+        for ((v2, c2, s2), x2) in y {
+            let (v, c, p) = (v1 + v2, c1 + c2, x1 * x2);
+            if s1 + s2 == 2 {
+                put((v, c + 2, 0), -p.clone());
+                put((v, c, 0), p);
+            } else {
+                put((v, c, s1 + s2), p);
+            }
+        }
+    }
+    out.retain(|_, c| !c.is_zero());
+    out
+}
+
+/// (cos jψ, sin jψ), by de Moivre: one factor c + i·s at a time.
+fn multiple(j: u32) -> (Trig, Trig) {
+    let (c1, s1) = (t_mono(0, 1, 0, q(1)), t_mono(0, 0, 1, q(1)));
+    let (mut c, mut s) = (t_mono(0, 0, 0, q(1)), Trig::new());
+    for _ in 0..j {
+        let nc = t_add(&t_mul(&c, &c1), &t_mul(&s, &s1), &q(-1));
+        s = t_add(&t_mul(&s, &c1), &t_mul(&c, &s1), &q(1));
+        c = nc;
+    }
+    (c, s)
+}
+
+fn gcd(a: &Q, b: &Q) -> Q {
+    let (mut x, mut y) = (a.abs(), b.abs());
+    while !y.is_zero() {
+        let r = &x - (&x / &y).floor() * &y;
+        x = std::mem::replace(&mut y, r);
+    }
+    x
+}
+
+/// baseᵉ as λᵉ·(base/λ)ᵉ with λ = |b|, so that one base written at two scales is one base;
+/// kept as it is when λᵉ is outside the class.
+fn canonical(b: &Base, e: &Affine) -> (Value, Base) {
+    let l = b.b.abs();
+    let scale = match (e.natural(), log2(&l)) {
+        (Some(m), _) => power(&Value::rational(l.clone()), m),
+        (None, Some(j)) => two_pow(&q(j), e),
+        (None, None) => return (Value::rational(q(1)), b.clone()),
+    };
+    let unit = Base {
+        a: &b.a / &l,
+        b: b.b.signum(),
+        ..b.clone()
+    };
+    (scale, unit)
+}
+
+/// p·q for two power products.
+fn merge(mut p: Powers, q: &Powers) -> Powers {
+    for (b, e) in q {
+        let sum = p.get(b).map_or_else(|| e.clone(), |x| x.add(e));
+        p.insert(b.clone(), sum);
+    }
+    p
+}
+
+/// A monomial with its powers split into powers kept whole and natural powers to expand.
+type Split = (Value, Powers, Powers);
+
+/// Each base's exponent e written as e₀ + m with m natural and e₀ the least exponent of its
+/// class (e − e₀ an integer) over the whole sum — absent counting as 0 — so that B^(n+1) and
+/// Bⁿ are seen as Bⁿ·B and Bⁿ; a class of natural numbers only is expanded whole.
+fn split(monos: &[(Value, Powers)]) -> Vec<Split> {
+    let mut canon: Vec<(Value, Powers)> = Vec::new();
+    for (c, p) in monos {
+        let (mut c, mut out) = (c.clone(), Powers::new());
+        for (b, e) in p {
+            let (s, u) = canonical(b, e);
+            c = c.mul(&s);
+            let sum = out.get(&u).map_or_else(|| e.clone(), |x| x.add(e));
+            out.insert(u, sum);
+        }
+        canon.push((c, out));
+    }
+    let class = |e: &Affine| (e.a.clone(), &e.b - e.b.floor());
+    let zero = Affine::constant(Q::zero());
+    let bases: std::collections::BTreeSet<Base> =
+        canon.iter().flat_map(|(_, p)| p.keys().cloned()).collect();
+    let mut least: BTreeMap<(&Base, (Q, Q)), Q> = BTreeMap::new();
+    for b in &bases {
+        for (_, p) in &canon {
+            let e = p.get(b).unwrap_or(&zero);
+            let m = least.entry((b, class(e))).or_insert_with(|| e.b.clone());
+            if e.b < *m {
+                *m = e.b.clone();
+            }
+        }
+    }
+    canon
+        .iter()
+        .map(|(c, p)| {
+            let (mut whole, mut nat) = (Powers::new(), Powers::new());
+            for b in &bases {
+                let e = p.get(b).unwrap_or(&zero);
+                let e0 = &least[&(b, class(e))];
+                let rest = Affine::constant(&e.b - e0);
+                if e.a.is_zero() && e.b.is_integer() && !e0.is_negative() {
+                    nat.insert(b.clone(), e.clone());
+                } else {
+                    whole.insert(
+                        b.clone(),
+                        Affine {
+                            a: e.a.clone(),
+                            b: e0.clone(),
+                        },
+                    );
+                    nat.insert(b.clone(), rest);
+                }
+            }
+            (c.clone(), whole, nat)
+        })
+        .collect()
+}
+
+/// (±cos kv)ᵉ = 2^(−e/2)·(1 + cos 2kv)^(e/2) and (±sin kv)ᵉ = 2^(−e/2)·(1 − cos 2kv)^(e/2),
+/// for a base > 0: the half-angle forms people write are one base. Whether any was rewritten.
+fn half_angle(s: &mut [Split]) -> bool {
+    let mut any = false;
+    for (c, whole, nat) in s.iter_mut() {
+        for (b, e) in std::mem::take(whole) {
+            if b.of == Of::V || !b.a.is_zero() || !b.b.abs().is_one() {
+                whole.insert(b, e);
+                continue;
+            }
+            let h = Affine {
+                a: &e.a * half(),
+                b: &e.b * half(),
+            };
+            *c = c.mul(&two_pow(&q(-1), &h));
+            let sign = if b.of == Of::Cos { q(1) } else { q(-1) };
+            let to = Base {
+                of: Of::Cos,
+                a: q(1),
+                b: sign,
+                k: &b.k * q(2),
+            };
+            *nat = merge(std::mem::take(nat), &Powers::from([(to, h)]));
+            any = true;
+        }
+    }
+    any
+}
+
 impl Integrand {
+    pub(super) fn power(b: Base, e: Affine) -> Integrand {
+        Integrand(vec![(Value::rational(q(1)), Powers::from([(b, e)]))])
+    }
     fn add(&self, o: &Integrand) -> Integrand {
-        let mut v = self.0.clone();
-        v.extend(o.0.iter().cloned());
-        Integrand(v)
-    }
-    fn scale(&self, c: &Value) -> Integrand {
-        Integrand(self.0.iter().map(|(k, p)| (k.mul(c), p.clone())).collect())
-    }
-    fn monomial(c: Value, p: Powers) -> Integrand {
-        Integrand(vec![(c, p)])
+        Integrand(self.0.iter().chain(&o.0).cloned().collect())
     }
     pub(super) fn mul(&self, o: &Integrand) -> Integrand {
         let mut out = Vec::new();
         for (c1, p1) in &self.0 {
             for (c2, p2) in &o.0 {
-                let mut p = p1.clone();
-                for (a, e) in p2 {
-                    let s = p.get(a).map_or_else(|| e.clone(), |x| x.add(e));
-                    p.insert(*a, s);
-                }
-                out.push((c1.mul(c2), p));
+                out.push((c1.mul(c2), merge(p1.clone(), p2)));
             }
         }
         Integrand(out)
     }
 
-    /// The normal form: cos(θ/2)ᵉ = ((1+cos θ)/2)^(e/2) (on 0 ≤ θ ≤ π); sin^k θ = sin^(k−2) θ·(1 −
-    /// cos²θ) for natural k ≥ 2; xᵏ = (2y − 1)ᵏ for natural k when the monomial also holds
-    /// y = (1+x)/2; atoms with exponent 0 dropped; equal power products collected.
-    fn normal(&self) -> Vec<(Powers, Value)> {
-        let mut work: Vec<(Value, Powers)> = self.0.clone();
-        let mut done: Vec<(Value, Powers)> = Vec::new();
-        while let Some((c, mut p)) = work.pop() {
-            p.retain(|_, e| !e.is_zero());
-            if let Some(e) = p.remove(&Atom::CosHalf) {
-                let half = e.scale(&Q::new(1.into(), 2.into()));
-                work.push((c, with(p, Atom::HalfOnePlusCos, half)));
-                continue;
+    /// The normal form: canonical bases, exponents split by [`split`], half-angle forms made one
+    /// base, natural powers expanded as polynomials in v, cos ψ, sin ψ for the common angle ψ of
+    /// all cosines (cos jψ and sin jψ by de Moivre, sin²ψ = 1 − cos²ψ), equal terms collected.
+    /// Every rewrite is an identity where the bases kept whole are > 0.
+    fn normal(&self) -> Option<Vec<Value>> {
+        let mut s = split(&self.0);
+        for _ in 0..4 {
+            if !half_angle(&mut s) {
+                break;
             }
-            if let Some(k) = p
-                .get(&Atom::Sin)
-                .and_then(Affine::natural)
-                .filter(|k| *k >= 2)
-            {
-                let rest = with(p.clone(), Atom::Sin, Affine::constant(q(i64::from(k) - 2)));
-                work.push((c.clone(), rest.clone()));
-                work.push((c.neg(), with(rest, Atom::Cos, Affine::constant(q(2)))));
-                continue;
-            }
-            let mut expanded = false;
-            for (x, y) in [
-                (Atom::T, Atom::HalfOnePlusT),
-                (Atom::Cos, Atom::HalfOnePlusCos),
-            ] {
-                let k = p.get(&x).and_then(Affine::natural);
-                if let (Some(k), true) = (k, p.contains_key(&y)) {
-                    // xᵏ = Σⱼ C(k,j)·(2y)ʲ·(−1)^(k−j)
-                    let mut rest = p.clone();
-                    rest.remove(&x);
-                    let mut binom = Q::one();
-                    for j in 0..=k {
-                        let sign = if (k - j) % 2 == 0 { 1 } else { -1 };
-                        let coef = &binom * q(sign) * q(1 << j);
-                        let mut pj = rest.clone();
-                        let e = pj.get(&y).cloned().unwrap_or(Affine::constant(Q::zero()));
-                        pj.insert(y, e.add(&Affine::constant(q(i64::from(j)))));
-                        work.push((c.mul(&Value::rational(coef)), pj));
-                        binom = binom * q(i64::from(k - j)) / q(i64::from(j) + 1);
+            let joined: Vec<(Value, Powers)> = s
+                .iter()
+                .map(|(c, whole, nat)| (c.clone(), merge(whole.clone(), nat)))
+                .collect();
+            s = split(&joined);
+        }
+        let psi = s
+            .iter()
+            .flat_map(|(_, _, n)| n.iter())
+            .filter(|(b, e)| b.of != Of::V && !e.is_zero())
+            .map(|(b, _)| b.k.clone())
+            .reduce(|x, y| gcd(&x, &y));
+        let mut map: BTreeMap<(Powers, (u32, u32, u32)), Value> = BTreeMap::new();
+        for (c, whole, nat) in s {
+            let mut t = t_mono(0, 0, 0, q(1));
+            for (b, e) in nat.iter().filter(|(_, e)| !e.is_zero()) {
+                let w = match (b.of, &psi) {
+                    (Of::V, _) => t_mono(1, 0, 0, q(1)),
+                    (of, Some(psi)) => {
+                        let j = (&b.k / psi).to_integer().to_u32().filter(|j| *j <= 64)?;
+                        let (cj, sj) = multiple(j);
+                        if of == Of::Cos { cj } else { sj }
                     }
-                    expanded = true;
-                    break;
+                    (_, None) => return None,
+                };
+                let base = t_add(&t_mono(0, 0, 0, b.a.clone()), &w, &b.b);
+                for _ in 0..e.natural()? {
+                    t = t_mul(&t, &base);
                 }
             }
-            if !expanded {
-                done.push((c, p));
+            for (deg, x) in t {
+                let v = c.mul(&Value::rational(x));
+                let key = (whole.clone(), deg);
+                let sum = match map.remove(&key) {
+                    Some(s) => s.add(&v),
+                    None => v,
+                };
+                map.insert(key, sum);
             }
         }
-        let mut map: BTreeMap<Powers, Value> = BTreeMap::new();
-        for (c, p) in done {
-            let s = match map.remove(&p) {
-                Some(x) => x.add(&c),
-                None => c,
-            };
-            map.insert(p, s);
-        }
-        map.into_iter().filter(|(_, c)| !c.num.is_zero()).collect()
+        Some(map.into_values().filter(|c| !c.num.is_zero()).collect())
     }
 
-    /// Whether self and o are the same function (wherever their coefficients are defined).
+    /// Whether self and o are the same function where their bases kept whole are > 0.
     pub(super) fn same(&self, o: &Integrand) -> bool {
-        self.add(&o.scale(&Value::rational(q(-1))))
-            .normal()
-            .is_empty()
+        let minus = Integrand(o.0.iter().map(|(c, p)| (c.neg(), p.clone())).collect());
+        self.add(&minus).normal().is_some_and(|v| v.is_empty())
     }
 
-    /// d/dt, by the power rule on each atom: (tᵉ)′ = e·t^(e−1), (((1+t)/2)ᵉ)′ = (e/2)·((1+t)/2)^(e−1).
-    pub(super) fn derivative_t(&self) -> Result<Integrand, Failure> {
-        let mut out = Integrand::default();
+    /// d/dv, by the product rule and (Bᵉ)′ = e·B^(e−1)·B′.
+    pub(super) fn derivative(&self) -> Integrand {
+        let mut out = Vec::new();
         for (c, p) in &self.0 {
-            for (a, e) in p {
-                let inner = match a {
-                    Atom::T => q(1),
-                    Atom::HalfOnePlusT => Q::new(1.into(), 2.into()),
-                    _ => return Err(format!("an antiderivative in t holds the θ atom {a:?}")),
-                };
+            for (b, e) in p.iter().filter(|(_, e)| !e.is_zero()) {
+                let (k, w) = b.derivative();
                 let mut rest = p.clone();
-                rest.insert(*a, e.add(&Affine::constant(q(-1))));
-                let k = Value::of(ExpPoly::poly(e.poly().scale(&inner)));
-                out = out.add(&Integrand::monomial(c.mul(&k), rest));
+                rest.insert(b.clone(), e.add(&Affine::constant(q(-1))));
+                let coef = c.mul(&Value::of(ExpPoly::poly(e.poly().scale(&k))));
+                let mut m = Integrand(vec![(coef, rest)]);
+                if let Some(w) = w {
+                    m = m.mul(&Integrand::power(w, Affine::constant(q(1))));
+                }
+                out.extend(m.0);
             }
         }
-        Ok(out)
+        Integrand(out)
     }
 
-    /// g(cos θ)·(−sin θ): the integrand in θ that t = cos θ (dt = −sin θ dθ) turns into g dt.
-    pub(super) fn pulled_back(&self) -> Result<Integrand, Failure> {
-        let mut out = Integrand::default();
+    /// g(u(v))·u′(v) for self = g, an integrand in z with bases a + b·z.
+    pub(super) fn pulled_back(&self, u: &Base) -> Result<Integrand, Failure> {
+        let (k, w) = u.derivative();
+        let mut jac = Integrand(vec![(Value::rational(k), Powers::new())]);
+        if let Some(w) = w {
+            jac = jac.mul(&Integrand::power(w, Affine::constant(q(1))));
+        }
+        let mut out = Vec::new();
         for (c, p) in &self.0 {
-            let mut th = Powers::new();
-            for (a, e) in p {
-                let to = match a {
-                    Atom::T => Atom::Cos,
-                    Atom::HalfOnePlusT => Atom::HalfOnePlusCos,
-                    _ => return Err("the integrand in t holds a θ atom".into()),
+            let mut m = Powers::new();
+            for (b, e) in p {
+                if b.of != Of::V {
+                    return Err("g has a trigonometric base".into());
+                }
+                let composed = Base {
+                    a: &b.a + &b.b * &u.a,
+                    b: &b.b * &u.b,
+                    ..u.clone()
                 };
-                th.insert(to, e.clone());
+                m.insert(composed, e.clone());
             }
-            let s = th
-                .get(&Atom::Sin)
-                .cloned()
-                .unwrap_or(Affine::constant(Q::zero()));
-            th.insert(Atom::Sin, s.add(&Affine::constant(q(1))));
-            out = out.add(&Integrand::monomial(c.neg(), th));
+            out.push((c.clone(), m));
         }
-        Ok(out)
+        Ok(Integrand(out).mul(&jac))
     }
 
-    /// Every monomial's atoms belong to `var`.
-    pub(super) fn in_var(&self, var: &str) -> bool {
-        self.0.iter().all(|(_, p)| p.keys().all(|a| a.var() == var))
+    /// Every base with an exponent that is not a natural number is > 0 between the bounds.
+    pub(super) fn positive_between(&self, lo: &Point, hi: &Point) -> Result<(), Failure> {
+        for (b, e) in self.0.iter().flat_map(|(_, p)| p) {
+            if e.natural().is_none() && !b.positive_between(lo, hi) {
+                return Err(format!(
+                    "the base {b} to the power {e} is not shown > 0 between the bounds"
+                ));
+            }
+        }
+        Ok(())
     }
 
-    /// The value at a bound, and the conditions it needs: an atom that is 0 there must have an
+    /// The value at a bound, and the conditions it needs: a base that is 0 there must have an
     /// exponent e > 0 (pushed to `positive` when e depends on n; a constant e ≤ 0 fails).
-    pub(super) fn at(&self, bound: &str, positive: &mut Vec<Affine>) -> Result<Value, Failure> {
+    pub(super) fn at(&self, p: &Point, positive: &mut Vec<Affine>) -> Result<Value, Failure> {
         let mut acc = Value::rational(Q::zero());
-        'terms: for (c, p) in &self.0 {
+        'terms: for (c, pw) in &self.0 {
             let mut v = c.clone();
-            for (a, e) in p {
-                match a.at(bound) {
-                    None => return Err(format!("{a:?} at {bound} is not in the class")),
-                    Some(None) if e.is_zero() => {}
-                    Some(None) => {
-                        if e.a.is_zero() {
-                            if !e.b.is_positive() {
-                                return Err(format!("0^{} at {bound}", e.b));
-                            }
-                        } else {
+            for (b, e) in pw.iter().filter(|(_, e)| !e.is_zero()) {
+                let val = match (b.at(p), p, e.natural()) {
+                    (Some(z), ..) if z.0.is_zero() && z.1.is_zero() => {
+                        if !e.a.is_zero() {
                             positive.push(e.clone());
+                        } else if !e.b.is_positive() {
+                            return Err(format!("0^{} at {p}", e.b));
                         }
                         continue 'terms;
                     }
-                    Some(Some(k)) => {
-                        // (2^k)^(a·n + b) = 2^(k·a·n + k·b)
-                        let (basis, f) = Basis::new(0, &k * &e.a, &k * &e.b);
-                        v = v.mul(&Value::of(ExpPoly::term(basis, Poly::constant(f))));
+                    (Some(z), ..) => surd_pow(&z, e)
+                        .ok_or_else(|| format!("({b})^({e}) at {p} is outside the class"))?,
+                    // a + b·v at v = rπ, for a term linear in the angle itself.
+                    (None, Point::Angle(r), Some(m)) if b.of == Of::V => {
+                        let (pi, _) = Basis::new(1, Q::zero(), Q::zero());
+                        let x = ExpPoly::poly(Poly::constant(b.a.clone()))
+                            .add(&ExpPoly::term(pi, Poly::constant(&b.b * r)));
+                        power(&Value::of(x), m)
                     }
-                }
+                    _ => return Err(format!("{b} at {p} is outside the class")),
+                };
+                v = v.mul(&val);
             }
             acc = acc.add(&v);
         }
         Ok(acc)
     }
-
-    /// The integrability conditions on the open interval between the bounds: each monomial with
-    /// an atom that vanishes at a bound needs that atom's exponent e > −1 (a monomial has one
-    /// sign, so the integral of the sum converges absolutely iff each monomial's does).
-    pub(super) fn integrable(&self, bounds: [&str; 2], positive: &mut Vec<Affine>) -> bool {
-        for (_, p) in &self.0 {
-            for (a, e) in p {
-                if bounds.iter().any(|b| a.at(b) == Some(None)) {
-                    let e1 = e.add(&Affine::constant(q(1)));
-                    if e1.a.is_zero() {
-                        if !e1.b.is_positive() {
-                            return false;
-                        }
-                    } else {
-                        positive.push(e1);
-                    }
-                }
-            }
-        }
-        true
-    }
-}
-
-fn with(mut p: Powers, a: Atom, e: Affine) -> Powers {
-    if e.is_zero() {
-        p.remove(&a);
-    } else {
-        p.insert(a, e);
-    }
-    p
 }

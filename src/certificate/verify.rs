@@ -7,9 +7,9 @@ use std::str::FromStr;
 use num_traits::{Signed, Zero};
 
 use super::CertificateError;
-use super::algebra::{Basis, ExpPoly, Poly, Q, Value, q, vanishes_at, zero_bound};
+use super::algebra::{Basis, ExpPoly, Poly, Q, Value, q};
 use super::format::{self, Node, Proof};
-use super::integrand::{Affine, Atom, Integrand};
+use super::integrand::{Affine, Base, Integrand, Of, Point};
 
 type Result<T> = std::result::Result<T, Fail>;
 
@@ -53,35 +53,51 @@ fn constant(c: &format::Constant) -> Result<Value> {
     Ok(acc)
 }
 
-fn integrand(f: &format::Integrand, var: &str) -> Result<Integrand> {
+fn base(b: &format::Base) -> Result<Base> {
+    let of = match b.of.as_str() {
+        "v" => Of::V,
+        "cos" => Of::Cos,
+        "sin" => Of::Sin,
+        other => return fail("an integrand", format!("unknown base kind {other:?}")),
+    };
+    let (a, bb) = (rational(&b.a)?, rational(&b.b)?);
+    let k = if of == Of::V { q(1) } else { rational(&b.k)? };
+    if bb.is_zero() || k.is_zero() {
+        return fail("an integrand", "a base with b = 0 or k = 0");
+    }
+    Ok(Base { of, a, b: bb, k })
+}
+
+fn integrand(f: &format::Integrand) -> Result<Integrand> {
     let mut out = Vec::new();
     for m in f {
-        let mut pow = super::integrand::Powers::new();
-        for (a, e) in &m.pow {
-            let atom = Atom::parse(a).ok_or_else(|| Fail {
-                fact: "an integrand".into(),
-                reason: format!("unknown atom {a:?}"),
-            })?;
-            if atom.var() != var {
-                return fail("an integrand", format!("{a} in an integrand in {var}"));
-            }
-            pow.insert(
-                atom,
-                Affine {
-                    a: rational(&e[0])?,
-                    b: rational(&e[1])?,
-                },
-            );
+        let mut pow = Integrand(vec![(constant(&m.c)?, Default::default())]);
+        for x in &m.factors {
+            let e = Affine {
+                a: rational(&x.e[0])?,
+                b: rational(&x.e[1])?,
+            };
+            pow = pow.mul(&Integrand::power(base(&x.base)?, e));
         }
-        out.push((constant(&m.c)?, pow));
+        out.extend(pow.0);
     }
     Ok(Integrand(out))
+}
+
+fn point(s: &str) -> Result<Point> {
+    Point::parse(s).ok_or_else(|| Fail {
+        fact: "a bound".into(),
+        reason: format!("{s:?} is not a, a+b·√2 or r·π"),
+    })
 }
 
 /// What a side's evaluation needs of n: exponents that must be positive.
 #[derive(Default)]
 pub(super) struct Conditions {
     positive: Vec<Affine>,
+    /// Denominators written in the sides: where one vanishes that side is undefined and the step
+    /// claims nothing.
+    written: Vec<ExpPoly>,
     /// The facts checked, for the report.
     pub facts: usize,
 }
@@ -92,9 +108,20 @@ fn two_pi() -> Value {
 }
 
 fn sin_theta() -> Integrand {
-    let mut p = super::integrand::Powers::new();
-    p.insert(Atom::Sin, Affine::constant(q(1)));
-    Integrand(vec![(Value::rational(q(1)), p)])
+    let sin = Base {
+        of: Of::Sin,
+        a: Q::zero(),
+        b: q(1),
+        k: q(1),
+    };
+    Integrand::power(sin, Affine::constant(q(1)))
+}
+
+fn quarter_turn() -> [Point; 2] {
+    [
+        Point::Angle(Q::zero()),
+        Point::Angle(Q::new(1.into(), 2.into())),
+    ]
 }
 
 pub(super) fn eval(node: &Node, cx: &mut Conditions) -> Result<Value> {
@@ -114,7 +141,11 @@ pub(super) fn eval(node: &Node, cx: &mut Conditions) -> Result<Value> {
             }
             acc
         }
-        Node::Quotient { num, den } => eval(num, cx)?.div(&eval(den, cx)?),
+        Node::Quotient { num, den } => {
+            let d = eval(den, cx)?;
+            cx.written.push(d.num.clone());
+            eval(num, cx)?.div(&d)
+        }
         Node::Negation { of } => eval(of, cx)?.neg(),
         Node::Named { value, .. } => eval(value, cx)?,
         Node::Integral {
@@ -124,113 +155,83 @@ pub(super) fn eval(node: &Node, cx: &mut Conditions) -> Result<Value> {
             hi,
             proof,
         } => {
-            let f = integrand(f, var)?;
-            integral(&f, var, lo, hi, proof, cx)?
+            let fact = format!("∫_{lo}^{hi} … d{var}");
+            integral(&integrand(f)?, &[point(lo)?, point(hi)?], proof, &fact, cx)?
         }
         Node::Bracket { var, f, lo, hi } => {
-            let f = integrand(f, var)?;
             cx.facts += 1;
-            difference(
-                &f,
-                lo,
-                hi,
-                &format!("the bracket [·]_{lo}^{hi} in {var}"),
-                cx,
-            )?
+            let fact = format!("the bracket [·]_{lo}^{hi} in {var}");
+            difference(&integrand(f)?, &[point(lo)?, point(hi)?], &fact, cx)?
         }
         Node::Hemisphere { lobe, proof } => {
-            let f = integrand(lobe, "θ")?;
-            let with_sin = f.mul(&sin_theta());
-            two_pi().mul(&integral(&with_sin, "θ", "0", "π/2", proof, cx)?)
+            let f = integrand(lobe)?.mul(&sin_theta());
+            let fact = "the hemisphere's ∫_0^{π/2} … dθ";
+            two_pi().mul(&integral(&f, &quarter_turn(), proof, fact, cx)?)
         }
         Node::Double { f, proof } => {
-            let f = integrand(f, "θ")?;
-            two_pi().mul(&integral(&f, "θ", "0", "π/2", proof, cx)?)
+            let fact = "the double integral's ∫_0^{π/2} … dθ";
+            two_pi().mul(&integral(&integrand(f)?, &quarter_turn(), proof, fact, cx)?)
         }
     })
 }
 
 /// F(hi) − F(lo), with the conditions the evaluation at the bounds needs.
-fn difference(f: &Integrand, lo: &str, hi: &str, fact: &str, cx: &mut Conditions) -> Result<Value> {
-    let mut at = |b: &str| f.at(b, &mut cx.positive).or_else(|r| fail(fact, r));
-    Ok(at(hi)?.add(&at(lo)?.neg()))
+fn difference(f: &Integrand, b: &[Point; 2], fact: &str, cx: &mut Conditions) -> Result<Value> {
+    let mut at = |p: &Point| f.at(p, &mut cx.positive).or_else(|r| fail(fact, r));
+    Ok(at(&b[1])?.add(&at(&b[0])?.neg()))
 }
 
-/// cos at a bound of θ, as a bound of t.
-fn cos_of(b: &str) -> Option<&'static str> {
-    match b {
-        "0" => Some("1"),
-        "π/2" => Some("0"),
-        _ => None,
-    }
-}
-
+/// ∫ f between the bounds, by its proof. An antiderivative F is accepted when F′ = f in the
+/// normal form, with every base raised to a power that is not a natural number > 0 inside (so
+/// that the normal form's rewrites hold and F is differentiable there); the value F(hi) − F(lo)
+/// needs F continuous at the bounds, which [`Integrand::at`] makes a condition on n.
 fn integral(
     f: &Integrand,
-    var: &str,
-    lo: &str,
-    hi: &str,
+    b: &[Point; 2],
     proof: &Proof,
+    fact: &str,
     cx: &mut Conditions,
 ) -> Result<Value> {
     cx.facts += 1;
-    let fact = format!("∫_{lo}^{hi} … d{var}");
-    if !f.in_var(var) {
-        return fail(
-            fact,
-            format!("the integrand is not a function of {var} alone"),
-        );
-    }
-    let bounds_ok = match var {
-        "t" => ["0", "1"].contains(&lo) && ["0", "1"].contains(&hi),
-        "θ" => ["0", "π/2"].contains(&lo) && ["0", "π/2"].contains(&hi),
-        _ => false,
-    };
-    if !bounds_ok {
-        return fail(
-            fact,
-            format!("bounds {lo}, {hi} in {var} are outside the class"),
-        );
-    }
-    if !f.integrable([lo, hi], &mut cx.positive) {
-        return fail(fact, "the integrand is not integrable at a bound");
-    }
+    f.positive_between(&b[0], &b[1])
+        .or_else(|r| fail(fact, r))?;
     match proof {
         Proof::Antiderivative { antiderivative } => {
-            if var != "t" {
-                return fail(fact, "an antiderivative is checked in t only");
-            }
-            let a = integrand(antiderivative, "t")?;
-            let d = a.derivative_t().or_else(|r| fail(&fact, r))?;
-            if !d.same(f) {
+            let a = integrand(antiderivative)?;
+            a.positive_between(&b[0], &b[1])
+                .or_else(|r| fail(fact, r))?;
+            if !a.derivative().same(f) {
                 return fail(fact, "the antiderivative's derivative is not the integrand");
             }
-            difference(&a, lo, hi, &fact, cx)
+            difference(&a, b, fact, cx)
         }
-        Proof::CosSubstitution {
+        Proof::Substitution {
+            map,
+            var,
             g,
-            t_lo,
-            t_hi,
+            z_lo,
+            z_hi,
             then,
         } => {
-            if var != "θ" {
-                return fail(fact, "t = cos θ needs an integral in θ");
-            }
-            let g = integrand(g, "t")?;
-            let back = g.pulled_back().or_else(|r| fail(&fact, r))?;
-            if !back.same(f) {
-                return fail(fact, "f(θ) is not g(cos θ)·(−sin θ)");
-            }
-            let (Some(a), Some(b)) = (cos_of(lo), cos_of(hi)) else {
-                return fail(fact, "a bound whose cosine is not 0 or 1");
-            };
-            if (a, b) != (t_lo.as_str(), t_hi.as_str()) {
+            let u = base(map)?;
+            if !u.monotone_between(&b[0], &b[1]) {
                 return fail(
                     fact,
-                    format!("cos maps the bounds {lo}, {hi} to {a}, {b}, not {t_lo}, {t_hi}"),
+                    "the substitution's map is not monotone on the interval",
                 );
             }
-            integral(&g, "t", a, b, then, cx)
+            let g = integrand(g)?;
+            let back = g.pulled_back(&u).or_else(|r| fail(fact, r))?;
+            if !back.same(f) {
+                return fail(fact, format!("f is not g(u)·u′ for the map u = {u}"));
+            }
+            let z = [point(z_lo)?, point(z_hi)?];
+            for (p, w) in b.iter().zip(&z) {
+                if u.image(p).as_ref() != Some(w) {
+                    return fail(fact, format!("u maps the bound {p} elsewhere than {w}"));
+                }
+            }
+            integral(&g, &z, then, &format!("∫_{z_lo}^{z_hi} … d{var}"), cx)
         }
     }
 }
@@ -268,44 +269,34 @@ fn domain_covers(claim: &Claim, cx: &Conditions, dens: &[ExpPoly]) -> Result<()>
             }
         }
     }
-    for d in dens {
+    // A denominator the value of an integral brought (a power rule's s + 1) is a polynomial in
+    // n; where it vanishes the integral may well be defined, so the claim must exclude its zeros.
+    for d in dens.iter().filter(|d| !cx.written.contains(d)) {
         let fact = "a denominator";
-        if d.0.len() == 1 {
-            let (_, p) = d.0.iter().next().expect("one term");
-            let mut p = p.clone();
-            for x in &claim.excluded {
-                while let Some(r) = p.deflate(x) {
-                    p = r;
-                }
+        let mut p = match d.0.iter().next() {
+            Some((b, p)) if d.0.len() == 1 && *b == Basis::one() => p.clone(),
+            _ => return fail(fact, "a denominator that is not a polynomial in n"),
+        };
+        for x in &claim.excluded {
+            while let Some(r) = p.deflate(x) {
+                p = r;
             }
-            match p.degree() {
-                0 => {}
-                1 => {
-                    let root = -&p.0[0] / &p.0[1];
-                    if claim.lower.as_ref().is_none_or(|l| root > *l) {
-                        return fail(
-                            fact,
-                            format!("it vanishes at n = {root}, which the claim does not exclude"),
-                        );
-                    }
-                }
-                _ => {
+        }
+        match p.degree() {
+            0 => {}
+            1 => {
+                let root = -&p.0[0] / &p.0[1];
+                if claim.lower.as_ref().is_none_or(|l| root > *l) {
                     return fail(
                         fact,
-                        "a factor of degree ≥ 2 whose zeros the claim does not name",
+                        format!("it vanishes at n = {root}, which the claim does not exclude"),
                     );
                 }
             }
-        } else {
-            let bound = zero_bound(d);
-            let found = claim.excluded.iter().filter(|x| vanishes_at(d, x)).count();
-            if d.is_zero() || bound.is_none_or(|b| found < b) {
+            _ => {
                 return fail(
                     fact,
-                    format!(
-                        "it may vanish beyond the {found} excluded exponents where it does (at most {} zeros)",
-                        bound.map_or("unknown".into(), |b| b.to_string())
-                    ),
+                    "a factor of degree ≥ 2 whose zeros the claim does not name",
                 );
             }
         }

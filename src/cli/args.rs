@@ -331,7 +331,7 @@ pub enum Command {
     /// must equal the one before it (symbolically when both are in the kernel's class, else exactly
     /// per integer n, else numerically), and the first false step is reported with a witness n.
     #[command(
-        after_help = "Examples:\n  brdfnorm check examples/derivations/*.deriv\n  brdfnorm check my-notes.deriv --n 0..=1000 --digits 40\n  brdfnorm check notes.tex post.md --json\n  pandoc -t markdown paper.docx | brdfnorm check - --format md\n\nWhat is read: display math of LaTeX (align, equation, gather, multline, \\[ … \\], $$ … $$ and\ntheir inner aligned/split/array), Markdown ($$ … $$, \\[ … \\], ```math and ```deriv fences,\nenvironments written directly, in lists and quotes), notebooks (.ipynb Markdown cells) and\nplain text. Annotations after \\quad, \\text{…} or a comma are prose; one that states a domain\n(n > -1) is the chain's domain. \\approx, \\le and other relations are reported, not checked.\nMath that cannot be read is listed with its position and reason.\n\nExit status: 0 every chain was read and every step holds; 1 a step is false or not decided,\nor some math was not read (unless --skip-unreadable), or an internal failure; 2 a file cannot\nbe read at all, or none of its math could be read (the other files are still checked)."
+        after_help = "Examples:\n  brdfnorm check examples/derivations/*.deriv\n  brdfnorm check my-notes.deriv --n 0..=1000 --digits 40\n  brdfnorm check notes.tex post.md --json\n  brdfnorm check post.md --certificate certs && brdfnorm certify certs/*.json\n  pandoc -t markdown paper.docx | brdfnorm check - --format md\n\nWhat is read: display math of LaTeX (align, equation, gather, multline, \\[ … \\], $$ … $$ and\ntheir inner aligned/split/array), Markdown ($$ … $$, \\[ … \\], ```math and ```deriv fences,\nenvironments written directly, in lists and quotes), notebooks (.ipynb Markdown cells) and\nplain text. Annotations after \\quad, \\text{…} or a comma are prose; one that states a domain\n(n > -1) is the chain's domain. \\approx, \\le and other relations are reported, not checked.\nMath that cannot be read is listed with its position and reason.\n\nExit status: 0 every chain was read and every step holds; 1 a step is false or not decided,\nor some math was not read (unless --skip-unreadable), or an internal failure; 2 a file cannot\nbe read at all, or none of its math could be read (the other files are still checked)."
     )]
     Check {
         /// The files (.deriv, .tex, .md, .ipynb; '-' reads standard input).
@@ -364,6 +364,10 @@ pub enum Command {
         /// 'integer >= 0'.
         #[arg(long, allow_hyphen_values = true)]
         domain: Option<String>,
+        /// Also write, into DIR, the certificate of each file's steps proved for all n
+        /// (DIR/<file name>.cert.json, docs/certificate.md), for `brdfnorm certify`.
+        #[arg(long, value_name = "DIR")]
+        certificate: Option<PathBuf>,
     },
     /// Re-verify certificates of symbolic verdicts with the small independent checker, which
     /// shares no code with the symbolic kernel: each integral's antiderivative by differentiation,

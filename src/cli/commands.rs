@@ -145,6 +145,25 @@ fn check_files(r: req::Check) -> Result<u8> {
             }
         }
     }
+    if let Some(dir) = &r.certificates {
+        report::files::prepare_dir(dir)?;
+        let mut names = std::collections::BTreeSet::new();
+        for f in reports.iter().filter(|f| f.error.is_none()) {
+            let stem = std::path::Path::new(&f.path)
+                .file_name()
+                .map_or("stdin".into(), |s| s.to_string_lossy().into_owned());
+            // Two inputs of one name (a/x.md, b/x.md) get x.md.cert.json and x.md-2.cert.json.
+            let name = (1..)
+                .map(|k| match k {
+                    1 => format!("{stem}.cert.json"),
+                    k => format!("{stem}-{k}.cert.json"),
+                })
+                .find(|n| names.insert(n.clone()))
+                .expect("an unused name");
+            let c = user::certificate(f);
+            report::files::write_atomic(dir, &name, report::json_pretty(&c).as_bytes())?;
+        }
+    }
     print_out(&if r.json {
         report::json_pretty(&reports)
     } else {

@@ -151,6 +151,8 @@ pub struct Check {
     pub skip_unreadable: bool,
     /// One JSON document, no progress.
     pub json: bool,
+    /// Where to write each file's certificate, checked writable before any work.
+    pub certificates: Option<PathBuf>,
 }
 
 /// `bench`.
@@ -371,7 +373,15 @@ impl Request {
                 seed,
                 require,
                 domain,
+                certificate,
             } => Request::Check(Check {
+                certificates: match certificate {
+                    Some(d) => {
+                        report::files::check_output_dir(&d)?;
+                        Some(d)
+                    }
+                    None => None,
+                },
                 inputs: files.into_iter().map(Input::from_arg).collect(),
                 kind: format.map(|f| match f {
                     CheckFormat::Deriv => document::Kind::Deriv,

@@ -319,6 +319,21 @@ pub(crate) struct Vals {
     numeric: Vec<Result<Float, NotApplicable>>,
 }
 
+impl Vals {
+    /// The conditions its evaluation needs, as a step's domain: the lower bound and the
+    /// excluded exponents.
+    pub(crate) fn domain(&self) -> (Option<String>, Vec<String>) {
+        domain_of(&self.sides)
+    }
+}
+
+fn domain_of(sides: &Sides) -> (Option<String>, Vec<String>) {
+    (
+        sides.lower_bound().map(|l| minus(&l)),
+        sides.excluded().iter().rev().map(minus).collect(),
+    )
+}
+
 pub(crate) fn values(e: &Expr, cfg: &CheckConfig, prec: u32) -> Vals {
     values_with(e, cfg, prec, false)
 }
@@ -461,17 +476,30 @@ fn pairing(d: &Derivation) -> (Vec<&Expr>, Vec<(usize, Option<usize>)>) {
 /// assert_eq!((ok.steps, ok.uncertified), (12, 0));
 /// ```
 pub fn certificate(d: &Derivation, r: &ChainReport) -> crate::certificate::format::Certificate {
-    use crate::certificate::format::{self, Certificate, Domain, Uncertified};
     let (exprs, pairs) = pairing(d);
+    let proved = r
+        .steps
+        .iter()
+        .zip(&pairs)
+        .filter_map(|(rep, &(rhs_i, lhs_i))| {
+            let lhs_i = lhs_i.filter(|_| rep.holds && rep.strength == Strength::Symbolic)?;
+            Some((rep, exprs[lhs_i], exprs[rhs_i]))
+        });
+    certificate_of(&d.lobe.to_string(), proved)
+}
+
+/// The certificate of steps proved for all n, each with its report and its two sides.
+pub(crate) fn certificate_of<'a>(
+    name: &str,
+    proved: impl Iterator<Item = (&'a StepReport, &'a Expr, &'a Expr)>,
+) -> crate::certificate::format::Certificate {
+    use crate::certificate::format::{self, Certificate, Domain, Uncertified};
     let ascii = |s: &String| s.replace('−', "-");
     let mut steps = Vec::new();
     let mut uncertified = Vec::new();
-    for (rep, &(rhs_i, lhs_i)) in r.steps.iter().zip(&pairs) {
-        let Some(lhs_i) = lhs_i.filter(|_| rep.holds && rep.strength == Strength::Symbolic) else {
-            continue;
-        };
-        let sides = crate::symbolic::certificate::node(exprs[lhs_i])
-            .and_then(|l| Ok((l, crate::symbolic::certificate::node(exprs[rhs_i])?)));
+    for (rep, lhs, rhs) in proved {
+        let sides = crate::symbolic::certificate::node(lhs)
+            .and_then(|l| Ok((l, crate::symbolic::certificate::node(rhs)?)));
         match sides {
             Ok((lhs, rhs)) => steps.push(format::Step {
                 step: rep.number,
@@ -492,7 +520,7 @@ pub fn certificate(d: &Derivation, r: &ChainReport) -> crate::certificate::forma
     Certificate {
         format: format::FORMAT.into(),
         version: format::VERSION,
-        derivation: d.lobe.to_string(),
+        derivation: name.into(),
         steps,
         uncertified,
     }
@@ -502,8 +530,7 @@ pub(crate) fn compare(rep: &mut StepReport, lhs: &Vals, rhs: &Vals, cfg: &CheckC
     let mut sides = lhs.sides.clone();
     sides.extend(&rhs.sides);
     rep.sides = sides.to_string();
-    rep.excluded = sides.excluded().iter().rev().map(minus).collect();
-    rep.lower_bound = sides.lower_bound().map(|l| minus(&l));
+    (rep.lower_bound, rep.excluded) = domain_of(&sides);
     let symbolic_ok = match (&lhs.sym, &rhs.sym) {
         (Ok(a), Ok(b)) => {
             let same = a.same(b);

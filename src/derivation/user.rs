@@ -199,6 +199,45 @@ pub struct FileReport {
     pub displays_checked: usize,
     /// The file could not be read at all (then nothing else is filled in).
     pub error: Option<String>,
+    /// The steps proved for all n, with their two sides, for [`certificate`].
+    #[serde(skip)]
+    pub proved: Vec<Proved>,
+}
+
+/// A step proved for all n: its report (numbered by its line) and the two sides compared.
+#[derive(Clone, Debug)]
+pub struct Proved {
+    report: StepReport,
+    /// Both sides, or None when the two lines are identical as written (nothing to re-derive).
+    sides: Option<(crate::symbolic::Expr, crate::symbolic::Expr)>,
+}
+
+/// The certificate of every step of the file proved for all n ([`crate::certificate`]), each
+/// numbered by its line; a step the certificate cannot carry is listed with the reason.
+///
+/// ```
+/// use brdfnorm::derivation::{file, user};
+/// let text = "I = \\int_0^1 x^n dx\nI = [x^(n+1)/(n+1)]_0^1\nI = 1/(n+1)\n";
+/// let f = file::parse_file(text.as_bytes()).unwrap();
+/// let r = user::check_file("i.deriv", &f, (-8, 64), 30);
+/// let c = user::certificate(&r);
+/// let ok = brdfnorm::certificate::check(&c).unwrap();
+/// assert_eq!((ok.steps, ok.uncertified), (2, 0));
+/// ```
+pub fn certificate(r: &FileReport) -> crate::certificate::format::Certificate {
+    let carried = r
+        .proved
+        .iter()
+        .filter_map(|p| p.sides.as_ref().map(|(a, b)| (&p.report, a, b)));
+    let mut c = super::check::certificate_of(&r.path, carried);
+    for p in r.proved.iter().filter(|p| p.sides.is_none()) {
+        c.uncertified.push(crate::certificate::format::Uncertified {
+            step: p.report.number,
+            reason: "identical as written to the line it is compared with".into(),
+        });
+    }
+    c.uncertified.sort_by_key(|u| u.step);
+    c
 }
 
 impl FileReport {
@@ -219,6 +258,7 @@ impl FileReport {
             measures: Vec::new(),
             displays_checked: 0,
             error: Some(error),
+            proved: Vec::new(),
         }
     }
     /// Whether the file passes: every step holds and everything was read (or `skip_unreadable`).
@@ -576,7 +616,40 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
     }
     super::deadline::clear();
     let defined = |name: &str| scopes.iter().any(|s| s.0.contains_key(name));
-    solve_equations(&flat, &compared, &defined, &mut lines);
+    let solved = solve_equations(&flat, &compared, &defined, &mut lines);
+    // Each line shown proved for all n, with the pair of lines the kernel proved equal: its own,
+    // or for a value that solves an equation, the equation's.
+    let proved = lines
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| {
+            matches!(
+                l.verdict,
+                Verdict::Holds {
+                    strength: Strength::Symbolic,
+                    ..
+                }
+            )
+        })
+        .filter_map(|(i, l)| {
+            let k = solved.iter().find(|(d, _)| *d == i).map_or(i, |(_, k)| *k);
+            let a = compared[k]?;
+            let mut report = lines[k].report.clone();
+            report.number = l.line;
+            report.subject = l.claim.clone();
+            let sides = match (&lowered[a], &lowered[k]) {
+                (Ok(x), Ok(y)) if report.symbolic == "proved" => Some((x.clone(), y.clone())),
+                // x = x: true where x is defined, which its own conditions say.
+                (Ok(x), Ok(y)) if report.symbolic == "identical expressions" => {
+                    (report.lower_bound, report.excluded) = vals[k].as_ref()?.domain();
+                    Some((x.clone(), y.clone()))
+                }
+                _ if report.symbolic == "identical expressions" => None,
+                _ => return None,
+            };
+            Some(Proved { report, sides })
+        })
+        .collect();
     let first_failure = lines.iter().position(|l| !l.verdict.holds());
     let displays_checked = {
         let mut d: Vec<usize> = flat
@@ -603,6 +676,7 @@ pub fn check_file_with(path: &str, f: &DerivFile, opt: &Options) -> FileReport {
         displays: f.displays,
         displays_checked,
         error: None,
+        proved,
     }
 }
 
@@ -926,7 +1000,8 @@ fn solve_equations(
     compared: &[Option<usize>],
     defined: &dyn Fn(&str) -> bool,
     lines: &mut [LineReport],
-) {
+) -> Vec<(usize, usize)> {
+    let mut solved = Vec::new();
     for d in 0..flat.len() {
         let name = flat[d].claim;
         if lines[d].verdict != Verdict::Definition || !defined(name) || !stated_value(flat, d) {
@@ -971,7 +1046,9 @@ fn solve_equations(
             unknown: name.to_string(),
             solved_at: flat[d].line.line,
         };
+        solved.push((d, k));
     }
+    solved
 }
 
 /// The verdict on line `k` compared with line `a`.

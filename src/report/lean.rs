@@ -7,7 +7,7 @@
 
 use std::fmt::Write as _;
 
-use crate::certificate::format::{Certificate, Constant, Integrand, Node, Proof, Term};
+use crate::certificate::format::{Base, Certificate, Constant, Integrand, Node, Proof, Term};
 
 /// A rational string as a Lean real literal: `(3/2 : ℝ)`, `(-1 : ℝ)`.
 fn real(q: &str) -> String {
@@ -97,15 +97,24 @@ fn power(base: &str, e: &[String; 2]) -> Option<String> {
     })
 }
 
-fn atom(name: &str, var: &str) -> String {
-    match name {
-        "t" => var.to_string(),
-        "(1+t)/2" => format!("((1 + {var}) / 2)"),
-        "cos θ" => format!("Real.cos {var}"),
-        "sin θ" => format!("Real.sin {var}"),
-        "(1+cos θ)/2" => format!("((1 + Real.cos {var}) / 2)"),
-        "cos(θ/2)" => format!("Real.cos ({var} / 2)"),
-        other => format!("«{other}»"),
+/// A base a + b·w, w = v, cos(k·v) or sin(k·v), with the plain cases written plainly.
+fn base(b: &Base, var: &str) -> String {
+    let w = match b.of.as_str() {
+        "v" => var.to_string(),
+        trig => {
+            let arg = if b.k == "1" {
+                var.to_string()
+            } else {
+                format!("({} * {var})", real(&b.k))
+            };
+            format!("Real.{trig} {arg}")
+        }
+    };
+    match (b.a.as_str(), b.b.as_str()) {
+        ("0", "1") if b.of == "v" => w,
+        ("0", "1") => format!("({w})"),
+        ("0", bb) => format!("({} * {w})", real(bb)),
+        (a, bb) => format!("({} + {} * {w})", real(a), real(bb)),
     }
 }
 
@@ -116,9 +125,9 @@ fn integrand(f: &Integrand, var: &str) -> String {
     f.iter()
         .map(|m| {
             let mut factors: Vec<String> = m
-                .pow
+                .factors
                 .iter()
-                .filter_map(|(a, e)| power(&atom(a, var), e))
+                .filter_map(|x| power(&base(&x.base, var), &x.e))
                 .collect();
             let c = constant(&m.c);
             if c != "(1 : ℝ)" || factors.is_empty() {
@@ -130,17 +139,26 @@ fn integrand(f: &Integrand, var: &str) -> String {
         .join(" + ")
 }
 
-fn bound(b: &str) -> &'static str {
-    match b {
-        "0" => "(0 : ℝ)",
-        "1" => "(1 : ℝ)",
-        "π/2" => "(Real.pi / 2)",
-        _ => "(0 : ℝ) /- unknown bound -/",
+/// A bound `a`, `a+b·√2` or `r·π` as a real.
+fn bound(b: &str) -> String {
+    if let Some(r) = b.strip_suffix("·π") {
+        return format!("({} * Real.pi)", real(r));
+    }
+    match b.split_once('+') {
+        Some((a, s)) => format!(
+            "({} + {} * Real.sqrt 2)",
+            real(a),
+            real(s.trim_end_matches("·√2"))
+        ),
+        None => real(b),
     }
 }
 
-fn lean_var(v: &str) -> &'static str {
-    if v == "θ" { "θ" } else { "t" }
+/// The variable's name, when Lean reads it as one (`θ`, `x`, `μ`), else `v`.
+fn lean_var(v: &str) -> &str {
+    let ok = v.chars().next().is_some_and(char::is_alphabetic)
+        && v.chars().all(|c| c.is_alphanumeric() || c == '\'');
+    if ok && v != "n" { v } else { "v" }
 }
 
 /// The nodes' terms joined by an operator, in parentheses.
@@ -183,7 +201,7 @@ fn side(n: &Node, facts: &mut Vec<String>) -> String {
         Node::Hemisphere { lobe, proof } => {
             // ∫_Ω f dω = ∫₀^{2π} ∫₀^{π/2} f sin θ dθ dφ: the definition of dω, stated.
             let s = format!(
-                "(2 * Real.pi * ∫ θ in (0 : ℝ)..(Real.pi / 2), ({}) * Real.sin θ)",
+                "(2 * Real.pi * ∫ θ in (0 : ℝ)..((1/2 : ℝ) * Real.pi), ({}) * Real.sin θ)",
                 integrand(lobe, "θ")
             );
             proof_facts(&s, proof, facts);
@@ -191,7 +209,7 @@ fn side(n: &Node, facts: &mut Vec<String>) -> String {
         }
         Node::Double { f, proof } => {
             let s = format!(
-                "(2 * Real.pi * ∫ θ in (0 : ℝ)..(Real.pi / 2), {})",
+                "(2 * Real.pi * ∫ θ in (0 : ℝ)..((1/2 : ℝ) * Real.pi), {})",
                 integrand(f, "θ")
             );
             proof_facts(&s, proof, facts);
@@ -203,19 +221,22 @@ fn side(n: &Node, facts: &mut Vec<String>) -> String {
 fn proof_facts(integral: &str, p: &Proof, facts: &mut Vec<String>) {
     match p {
         Proof::Antiderivative { antiderivative } => facts.push(format!(
-            "antiderivative of {integral}: F t = {}",
-            integrand(antiderivative, "t")
+            "antiderivative of {integral}: F v = {}",
+            integrand(antiderivative, "v")
         )),
-        Proof::CosSubstitution {
+        Proof::Substitution {
+            map,
+            var,
             g,
-            t_lo,
-            t_hi,
+            z_lo,
+            z_hi,
             then,
-            ..
         } => {
+            let z = lean_var(var);
             facts.push(format!(
-                "t = cos θ in {integral}: integrand = g (cos θ) * (-sin θ), g t = {}, bounds ↦ {t_lo}, {t_hi}",
-                integrand(g, "t")
+                "{z} = {} in {integral}: integrand = g (u v) * u' v, g {z} = {}, bounds ↦ {z_lo}, {z_hi}",
+                base(map, "v"),
+                integrand(g, z)
             ));
             proof_facts("the integral of g", then, facts);
         }

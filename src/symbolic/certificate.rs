@@ -1,9 +1,9 @@
 //! Writing what the kernel's evaluation of an expression used as a certificate node
-//! ([`crate::certificate::format`]): constants as polynomials and powers, each integral with the
-//! antiderivative (after t = cos θ for an integral in θ) that gives its value. The checker in
-//! [`crate::certificate`] re-verifies it without this module.
-
-use std::collections::BTreeMap;
+//! ([`crate::certificate::format`]): constants as polynomials and powers, each integral of the
+//! built-in class with the antiderivative (after t = cos θ for an integral in θ) that gives its
+//! value, each integral in any variable with the antiderivative its reduction to power integrals
+//! found, each bracket as written. The checker in [`crate::certificate`] re-verifies it without
+//! this module.
 
 use rug::Rational;
 
@@ -12,6 +12,7 @@ use super::constant::Closed;
 use super::expr::Expr;
 use super::ratfunc::RatFunc;
 use super::side::Sides;
+use super::substitution::{At, Base, Form, Reduced};
 use super::term::{Atom, Bound, Integrand, OutOfClass, Var};
 use crate::certificate::format::{self, Node, Proof};
 
@@ -34,14 +35,33 @@ fn constant(c: &Closed) -> format::Constant {
         .collect()
 }
 
-fn atom(a: Atom) -> &'static str {
+fn base(of: &str, a: &Rational, b: &Rational, k: &Rational) -> format::Base {
+    format::Base {
+        of: of.into(),
+        a: num(a),
+        b: num(b),
+        k: num(k),
+    }
+}
+
+/// The kernel's atoms as bases: t, (1+t)/2, cos θ, sin θ, (1+cos θ)/2, cos(θ/2).
+fn atom(a: Atom) -> format::Base {
+    let (one, half) = (Rational::from(1), Rational::from((1, 2)));
+    let zero = Rational::new();
     match a {
-        Atom::T => "t",
-        Atom::HalfOnePlusT => "(1+t)/2",
-        Atom::Cos => "cos θ",
-        Atom::Sin => "sin θ",
-        Atom::HalfOnePlusCos => "(1+cos θ)/2",
-        Atom::CosHalf => "cos(θ/2)",
+        Atom::T => base("v", &zero, &one, &one),
+        Atom::HalfOnePlusT => base("v", &half, &half, &one),
+        Atom::Cos => base("cos", &zero, &one, &one),
+        Atom::Sin => base("sin", &zero, &one, &one),
+        Atom::HalfOnePlusCos => base("cos", &half, &half, &one),
+        Atom::CosHalf => base("cos", &zero, &one, &half),
+    }
+}
+
+fn factor(base: format::Base, e: &Affine) -> format::Factor {
+    format::Factor {
+        base,
+        e: [num(&e.a), num(&e.b)],
     }
 }
 
@@ -49,12 +69,52 @@ fn integrand(f: &Integrand) -> format::Integrand {
     f.terms()
         .map(|(p, c)| format::Monomial {
             c: constant(c),
-            pow: p
-                .iter()
-                .map(|(a, e)| (atom(*a).to_string(), [num(&e.a), num(&e.b)]))
-                .collect::<BTreeMap<_, _>>(),
+            factors: p.iter().map(|(a, e)| factor(atom(*a), e)).collect(),
         })
         .collect()
+}
+
+/// A base of an integrand in any variable.
+fn form_base(b: &Base) -> format::Base {
+    match b {
+        Base::Lin(a, bb) => base("v", a, bb, &Rational::from(1)),
+        Base::Cos(a, bb, k) => base("cos", a, bb, k),
+        Base::Sin(a, bb, k) => base("sin", a, bb, k),
+    }
+}
+
+fn form(f: &Form) -> format::Integrand {
+    f.terms()
+        .map(|(p, c)| format::Monomial {
+            c: constant(c),
+            factors: p.iter().map(|(b, e)| factor(form_base(b), e)).collect(),
+        })
+        .collect()
+}
+
+/// A point: `r·π` for an angle, `a` or `a+b·√2` otherwise.
+fn point(p: &At) -> String {
+    match p {
+        At::Angle(r) if r.is_zero() => "0".into(),
+        At::Angle(r) => format!("{r}·π"),
+        At::Plain(w) if w.b().is_zero() => num(w.a()),
+        At::Plain(w) => format!("{}+{}·√2", w.a(), w.b()),
+    }
+}
+
+/// An antiderivative of a reduced integral: Σ c·z(v)^(s+1)/(s+1) over the parts that carry
+/// their term (one piece of each; see [`super::substitution::PowerPart::anti`]).
+fn reduced_antiderivative(r: &Reduced) -> Result<format::Integrand, OutOfClass> {
+    let mut out = Vec::new();
+    for p in &r.parts {
+        let Some((c, z)) = &p.anti else { continue };
+        let s1 = p.s.add_const(1);
+        out.push(format::Monomial {
+            c: constant(&c.mul(&recip(&s1)?)),
+            factors: vec![factor(form_base(z), &s1)],
+        });
+    }
+    Ok(out)
 }
 
 fn var(v: Var) -> &'static str {
@@ -66,7 +126,11 @@ fn var(v: Var) -> &'static str {
 }
 
 fn bound(b: Bound) -> &'static str {
-    b.text()
+    match b {
+        Bound::HalfPi => "1/2·π",
+        Bound::TwoPi => "2·π",
+        other => other.text(),
+    }
 }
 
 fn recip(e: &Affine) -> Result<Closed, OutOfClass> {
@@ -144,10 +208,12 @@ fn proof(f: &Integrand, lo: Bound, hi: Bound) -> Result<Proof, OutOfClass> {
         Var::Theta => {
             // f dθ = −h dt with h = substitute_cos(f), so g = −h.
             let g = f.substitute_cos()?.neg();
-            Ok(Proof::CosSubstitution {
+            Ok(Proof::Substitution {
+                map: atom(Atom::Cos),
+                var: "t".into(),
                 g: integrand(&g),
-                t_lo: cos_bound(lo)?.into(),
-                t_hi: cos_bound(hi)?.into(),
+                z_lo: cos_bound(lo)?.into(),
+                z_hi: cos_bound(hi)?.into(),
                 then: Box::new(Proof::Antiderivative {
                     antiderivative: integrand(&antiderivative_t(&g)?),
                 }),
@@ -162,8 +228,8 @@ fn proof(f: &Integrand, lo: Bound, hi: Bound) -> Result<Proof, OutOfClass> {
 /// The certificate node of an expression, with a proof for each integral.
 ///
 /// # Errors
-/// [`OutOfClass`] for what the certificate does not carry yet: integrals in any variable
-/// reduced by substitution ([`super::substitution`]), and integrals in φ alone.
+/// [`OutOfClass`] for what the certificate does not carry: integrals in φ alone, and power
+/// integrals ∫ z⁻¹ dz (a logarithm).
 ///
 /// ```
 /// use brdfnorm::symbolic::{Affine, Atom, Bound, Closed, Expr, Integrand, Var};
@@ -172,7 +238,7 @@ fn proof(f: &Integrand, lo: Bound, hi: Bound) -> Result<Proof, OutOfClass> {
 /// let f = Integrand::monomial(Var::Theta, Closed::int(1), &pows);
 /// let n = node(&Expr::Integral { f, lo: Bound::Zero, hi: Bound::HalfPi }).unwrap();
 /// let json = serde_json::to_string(&n).unwrap();
-/// assert!(json.contains("cos-substitution") && json.contains("antiderivative"), "{json}");
+/// assert!(json.contains("substitution") && json.contains("antiderivative"), "{json}");
 /// ```
 pub fn node(e: &Expr) -> Result<Node, OutOfClass> {
     let all = |v: &[Expr]| v.iter().map(node).collect::<Result<Vec<_>, _>>();
@@ -219,10 +285,20 @@ pub fn node(e: &Expr) -> Result<Node, OutOfClass> {
                 proof: proof(&f.mul(&sin), Bound::Zero, Bound::HalfPi)?,
             }
         }
-        Expr::Reduced(_) | Expr::Evaluated(_) => {
-            return Err(OutOfClass(
-                "an integral reduced by substitution in its own variable is not carried by the certificate yet".into(),
-            ));
-        }
+        Expr::Reduced(r) => Node::Integral {
+            var: r.var.clone(),
+            f: form(&r.form),
+            lo: point(&r.ends.0),
+            hi: point(&r.ends.1),
+            proof: Proof::Antiderivative {
+                antiderivative: reduced_antiderivative(r)?,
+            },
+        },
+        Expr::Evaluated(b) => Node::Bracket {
+            var: b.var.clone(),
+            f: form(&b.form),
+            lo: point(&b.lo),
+            hi: point(&b.hi),
+        },
     })
 }

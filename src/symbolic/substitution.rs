@@ -358,6 +358,11 @@ pub struct PowerPart {
     pub z0: Surd,
     /// Upper bound.
     pub z1: Surd,
+    /// The part as an antiderivative in the integral's own variable v: `(c, z)` for the term
+    /// c·z(v)^(s+1)/(s+1), where z(v) is the base the part integrates over; set on the first
+    /// piece of an interval cut where w turns (the later pieces repeat the same term), so that
+    /// the terms of all parts with one sum to an antiderivative of the integrand.
+    pub anti: Option<(Closed, Base)>,
 }
 
 /// cos(rπ) in Q(√2), if it lies there: for r a multiple of 1/4 or 1/3 (after reducing r mod 2);
@@ -566,7 +571,7 @@ pub fn surd_pow(z: &Surd, e: &Affine) -> Result<Closed, OutOfClass> {
 /// // ∫_{1/2}^{1} z^(n/2) dz = 2(1 − 2^(−(n+2)/2))/(n+2), blinn-phong's E/(4π);
 /// // at n = 1: (8/3 − 2√2/3)/4 = 2/3 − √2/6.
 /// let (z0, z1) = (Surd::rational(Rational::from((1, 2))), Surd::one());
-/// let p = PowerPart { coef: Closed::int(1), s: Affine::frac(1, 0, 2), z0, z1 };
+/// let p = PowerPart { coef: Closed::int(1), s: Affine::frac(1, 0, 2), z0, z1, anti: None };
 /// let v = power_integral(&p, &mut Sides::new()).unwrap();
 /// assert_eq!(v.eval_exact(1).unwrap()[&0].to_string(), "2/3 − 1/6·√2");
 /// ```
@@ -607,6 +612,7 @@ fn reduce_affine(
     w0: &Surd,
     w1: &Surd,
     out_parts: &mut Vec<PowerPart>,
+    w: Option<&Base>,
 ) -> Result<(), OutOfClass> {
     let (poly, powers): (Vec<_>, Vec<_>) =
         factors.iter().partition(|(_, _, e)| natural(e).is_some());
@@ -673,8 +679,24 @@ fn reduce_affine(
         if q.is_zero() {
             continue;
         }
+        let c = coef.mul(&k).mul(&Closed::rational(q.clone()));
+        // z = σ(w − r), with w a function of the variable: v, cos(Kv) or sin(Kv).
+        let z = w.map(|w| match w {
+            Base::Lin(_, b) => Base::Lin(-Rational::from(&sig * &r), Rational::from(&sig * b)),
+            Base::Cos(_, b, k) => Base::Cos(
+                -Rational::from(&sig * &r),
+                Rational::from(&sig * b),
+                k.clone(),
+            ),
+            Base::Sin(_, b, k) => Base::Sin(
+                -Rational::from(&sig * &r),
+                Rational::from(&sig * b),
+                k.clone(),
+            ),
+        });
         out_parts.push(PowerPart {
-            coef: coef.mul(&k).mul(&Closed::rational(q.clone())),
+            anti: z.map(|z| (c.clone(), z)),
+            coef: c,
             s: s.add_const(j as i64),
             z0: z0.clone(),
             z1: z1.clone(),
@@ -763,6 +785,7 @@ fn reduce_angle(
     r1: &Rational,
     out_parts: &mut Vec<PowerPart>,
     depth: u32,
+    scale: &Rational,
 ) -> Result<(), OutOfClass> {
     if depth > 8 {
         return Err(out("trigonometric powers too deep to reduce"));
@@ -840,8 +863,9 @@ fn reduce_angle(
             "an angle beyond ±{MAX_TURNS}π (the class cuts the interval at every turn)"
         )));
     }
-    let scale = Closed::rational(k0.clone().recip());
-    let coef = coef.mul(&scale);
+    // The angle ψ as a multiple of the integral's own variable.
+    let in_v = Rational::from(scale * &k0);
+    let coef = coef.mul(&Closed::rational(k0.clone().recip()));
     let power_factors: Vec<(Rational, Rational, Affine)> = powers
         .iter()
         .map(|(b, e)| match b {
@@ -903,9 +927,22 @@ fn reduce_angle(
                 let mut cuts = vec![p0.clone()];
                 cuts.extend(turning_points(&p0, &p1, !cos_sub));
                 cuts.push(p1.clone());
-                for w in cuts.windows(2) {
+                let w_of_v = if cos_sub {
+                    Base::Cos(Rational::new(), Rational::from(1), in_v.clone())
+                } else {
+                    Base::Sin(Rational::new(), Rational::from(1), in_v.clone())
+                };
+                for (i, w) in cuts.windows(2).enumerate() {
                     let (w0, w1) = (value(&w[0])?, value(&w[1])?);
-                    reduce_affine(&c.mul(&Closed::int(sign)), &lins, &w0, &w1, out_parts)?;
+                    let first = (i == 0).then_some(&w_of_v);
+                    reduce_affine(
+                        &c.mul(&Closed::int(sign)),
+                        &lins,
+                        &w0,
+                        &w1,
+                        out_parts,
+                        first,
+                    )?;
                 }
             }
             None if i == 0 && j == 0 && powers.is_empty() => {
@@ -916,6 +953,7 @@ fn reduce_angle(
                     s: Affine::constant(0),
                     z0: Surd::zero(),
                     z1: Surd::one(),
+                    anti: Some((c, Base::Lin(Rational::new(), in_v.clone()))),
                 });
             }
             None if powers.is_empty() => {
@@ -936,7 +974,7 @@ fn reduce_angle(
                     );
                 }
                 // In the variable ψ itself: bounds p0, p1, unit argument.
-                reduce_angle(&c, &f, &p0, &p1, out_parts, depth + 1)?;
+                reduce_angle(&c, &f, &p0, &p1, out_parts, depth + 1, &in_v)?;
             }
             None => {
                 return Err(out(if power_in_sine {
@@ -1048,10 +1086,11 @@ pub fn reduce(f: &Form, bounds: &Bounds) -> Result<Vec<PowerPart>, OutOfClass> {
                         s: Affine::constant(0),
                         z0: Surd::zero(),
                         z1: Surd::one(),
+                        anti: Some((c.clone(), Base::var())),
                     });
                     continue;
                 }
-                reduce_angle(c, p, r0, r1, &mut parts, 0)?;
+                reduce_angle(c, p, r0, r1, &mut parts, 0, &Rational::from(1))?;
             }
             Bounds::Plain(w0, w1) => {
                 let mut lins = Vec::new();
@@ -1065,7 +1104,7 @@ pub fn reduce(f: &Form, bounds: &Bounds) -> Result<Vec<PowerPart>, OutOfClass> {
                         }
                     }
                 }
-                reduce_affine(c, &lins, w0, w1, &mut parts)?;
+                reduce_affine(c, &lins, w0, w1, &mut parts, Some(&Base::var()))?;
             }
         }
     }
