@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Mutation run over the symbolic kernel, against the independent certificate checker: each mutant
-# below changes one line of src/symbolic/. For each it reports whether the kernel's verdicts on
-# the four built-in derivations change (`derive --format json` against the unmutated build),
-# whether the kernel's test suite kills it, and whether the checker (`certify` on the
-# certificates the mutated kernel writes) rejects them; `refutes` counts the true steps the mutant
+# below changes one line of src/symbolic/. For each it reports whether the kernel's verdicts change
+# — on the four built-in derivations (`derive --format json`) and on user chains of the corpus
+# (`check --json`), against the unmutated build — whether the kernel's test suite kills it, and
+# whether the checker (`certify` on the certificates the mutated kernel writes) rejects them; `refutes` counts the true steps the mutant
 # marks false (a false ✗ — no certificate carries a refuted step, so that is the suite's to
 # catch). The run fails if a mutant changes a verdict and neither the suite nor the checker
 # catches it.
@@ -47,7 +47,34 @@ MUTANTS=(
     '        self.num.mul(&o.den) == o.num.mul(&self.den)'
     '        self.num.mul(&o.den).terms().count() == o.num.mul(&self.den).terms().count()'
     'canonical forms compared by their number of terms only'
+  'src/symbolic/substitution.rs'
+    '                let sign = if cos_sub { -1 } else { 1 };'
+    '                let sign = 1;'
+    'w = cos ψ loses the sign of dw = −sin ψ dψ'
+  'src/symbolic/substitution.rs'
+    '    let coef = coef.mul(&Closed::rational(k0.clone().recip()));'
+    '    let coef = coef.clone();'
+    'ψ = k·v loses the factor of dv = dψ/k'
+  'src/symbolic/substitution.rs'
+    '    sides.nonzero(&t);'
+    '    let _ = &t;'
+    'a power integral does not exclude s = −1'
+  'src/symbolic/substitution.rs'
+    '                None => sides.positive(&t),'
+    '                None => {}'
+    'a power integral from z = 0 drops its convergence condition'
+  'src/symbolic/substitution.rs'
+    '    let diff = at(&p.z1, sides)?.sub(&at(&p.z0, sides)?);'
+    '    let diff = at(&p.z1, sides)?;'
+    'a power integral drops its lower bound'
 )
+
+# User chains that go through the reduction in any variable: x = cos θ, u = (1+t)/2, μ, the
+# half angle, brackets.
+chains=(examples/derivations/phong.deriv examples/derivations/blinn-phong-brdf.deriv
+  tests/corpus/ok-blinn-phong-nocos-u.tex tests/corpus/ok-phong-blog.md
+  tests/corpus/ok-phong-brdf-mu.md tests/corpus/ok-blinn-phong-brdf-halfangle.tex
+  tests/corpus/ok-blinn-phong-factor-forms.tex tests/corpus/ok-lambert-why-pi.md)
 
 backup="$(mktemp -d)"
 current=""
@@ -60,6 +87,7 @@ bin() { "$(cargo metadata --format-version 1 --no-deps | sed -E 's/.*"target_dir
 verdicts() {
   cargo build --release --quiet 2>/dev/null || return 1
   for l in "${lobes[@]}"; do bin derive "$l" --format json --exact -4..=16 || true; done
+  bin check "${chains[@]}" --json --seed 1 --n 0..=4 --digits 15 || true
 }
 certified() {
   local files=()
@@ -67,7 +95,10 @@ certified() {
     bin derive "$l" --exact 0..=0 --certificate "$backup/$l.json" >/dev/null 2>&1 || true
     [ -f "$backup/$l.json" ] && files+=("$backup/$l.json")
   done
-  [ ${#files[@]} -eq ${#lobes[@]} ] && bin certify "${files[@]}" >/dev/null 2>&1
+  [ ${#files[@]} -eq ${#lobes[@]} ] || return 1
+  rm -rf "$backup/chains"
+  bin check "${chains[@]}" --seed 1 --n 0..=4 --digits 15 --certificate "$backup/chains" >/dev/null 2>&1 || true
+  bin certify "${files[@]}" "$backup"/chains/*.json >/dev/null 2>&1
 }
 
 verdicts > "$backup/baseline"
@@ -88,9 +119,9 @@ for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   fi
   v=same s=survived c=accepted
   # Steps the mutant refutes: true steps marked false (a false ✗, which no certificate carries).
-  x=$(grep -c '"holds": false' "$backup/mutant" || true)
+  x=$(grep -cE '"holds": false|"verdict": "false"' "$backup/mutant" || true)
   cmp -s "$backup/baseline" "$backup/mutant" || { v=changed; changed=$((changed + 1)); }
-  if ! cargo test --release --quiet --test derivations --test symbolic_algebra --test typeset_round_trip >/dev/null 2>&1; then
+  if ! cargo test --release --quiet --test derivations --test symbolic_algebra --test typeset_round_trip --test check_regressions >/dev/null 2>&1; then
     s=killed; by_suite=$((by_suite + 1))
   fi
   if ! certified; then c=rejected; by_checker=$((by_checker + 1)); fi

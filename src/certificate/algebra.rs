@@ -15,6 +15,10 @@ pub(super) fn q(v: i64) -> Q {
     Q::from_integer(BigInt::from(v))
 }
 
+pub(super) fn half() -> Q {
+    Q::new(1.into(), 2.into())
+}
+
 /// A polynomial in n, coefficients lowest degree first, no trailing zero.
 #[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Default)]
 pub struct Poly(pub Vec<Q>);

@@ -9,11 +9,7 @@ use std::collections::BTreeMap;
 use num_bigint::BigInt;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
-use super::algebra::{Basis, ExpPoly, Poly, Q, Value, q};
-
-fn half() -> Q {
-    Q::new(1.into(), 2.into())
-}
+use super::algebra::{Basis, ExpPoly, Poly, Q, Value, half, q};
 
 /// What a base is affine in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -88,18 +84,9 @@ fn cos_pi(r: &Q) -> Option<Surd> {
     let x = r - (r / q(2)).floor() * q(2);
     let (four, three) = (&x * q(4), &x * q(3));
     if four.is_integer() {
-        let t = [
-            (1, 0),
-            (0, 1),
-            (0, 0),
-            (0, -1),
-            (-1, 0),
-            (0, -1),
-            (0, 0),
-            (0, 1),
-        ];
-        let (a, b) = t[four.to_integer().to_usize()?];
-        Some((q(a), half() * q(b)))
+        let i = four.to_integer().to_usize()?;
+        let (a, b) = ([1, 0, 0, 0, -1, 0, 0, 0], [0, 1, 0, -1, 0, -1, 0, 1]);
+        Some((q(a[i]), half() * q(b[i])))
     } else if three.is_integer() {
         let t = [2, 1, -1, -2, -1, 1];
         Some((half() * q(t[three.to_integer().to_usize()?]), Q::zero()))
@@ -161,13 +148,11 @@ fn surd_pow(z: &Surd, e: &Affine) -> Option<Value> {
 }
 
 impl Base {
+    pub(super) fn new(of: Of, a: Q, b: Q, k: Q) -> Base {
+        Base { of, a, b, k }
+    }
     fn unit(of: Of, k: &Q) -> Base {
-        Base {
-            of,
-            a: Q::zero(),
-            b: q(1),
-            k: k.clone(),
-        }
+        Base::new(of, Q::zero(), q(1), k.clone())
     }
     /// d/dv = c·w: (c, None) for a + b·v, (−bk, sin kv) and (bk, cos kv) for the others.
     fn derivative(&self) -> (Q, Option<Base>) {
@@ -184,12 +169,7 @@ impl Base {
             Point::Plain(x, y) if x.is_zero() && y.is_zero() => Q::zero(),
             Point::Plain(..) => return None,
         };
-        let shift = if self.of == Of::Sin {
-            half()
-        } else {
-            Q::zero()
-        };
-        Some(&self.k * r - shift)
+        Some(&self.k * r - half() * q(i64::from(self.of == Of::Sin)))
     }
     /// The value at a point, when it lies in Q(√2).
     fn at(&self, p: &Point) -> Option<Surd> {
@@ -234,11 +214,8 @@ impl Base {
         let mut m = u0.floor() + q(1);
         let mut out = Vec::new();
         while m < u1 {
-            out.push(if m.to_integer() % 2 == BigInt::zero() {
-                q(1)
-            } else {
-                q(-1)
-            });
+            let odd = m.to_integer() % 2 != BigInt::zero();
+            out.push(q(1 - 2 * i64::from(odd)));
             m += q(1);
         }
         Some(out)
@@ -253,14 +230,14 @@ pub struct Affine {
 }
 
 impl Affine {
+    pub(super) fn new(a: Q, b: Q) -> Affine {
+        Affine { a, b }
+    }
     pub(super) fn constant(b: Q) -> Affine {
-        Affine { a: Q::zero(), b }
+        Affine::new(Q::zero(), b)
     }
     fn add(&self, o: &Affine) -> Affine {
-        Affine {
-            a: &self.a + &o.a,
-            b: &self.b + &o.b,
-        }
+        Affine::new(&self.a + &o.a, &self.b + &o.b)
     }
     fn is_zero(&self) -> bool {
         self.a.is_zero() && self.b.is_zero()
@@ -350,12 +327,7 @@ fn canonical(b: &Base, e: &Affine) -> (Value, Base) {
         (None, Some(j)) => two_pow(&q(j), e),
         (None, None) => return (Value::rational(q(1)), b.clone()),
     };
-    let unit = Base {
-        a: &b.a / &l,
-        b: b.b.signum(),
-        ..b.clone()
-    };
-    (scale, unit)
+    (scale, Base::new(b.of, &b.a / &l, b.b.signum(), b.k.clone()))
 }
 
 /// p·q for two power products.
@@ -380,8 +352,7 @@ fn split(monos: &[(Value, Powers)]) -> Vec<Split> {
         for (b, e) in p {
             let (s, u) = canonical(b, e);
             c = c.mul(&s);
-            let sum = out.get(&u).map_or_else(|| e.clone(), |x| x.add(e));
-            out.insert(u, sum);
+            out = merge(out, &Powers::from([(u, e.clone())]));
         }
         canon.push((c, out));
     }
@@ -410,13 +381,7 @@ fn split(monos: &[(Value, Powers)]) -> Vec<Split> {
                 if e.a.is_zero() && e.b.is_integer() && !e0.is_negative() {
                     nat.insert(b.clone(), e.clone());
                 } else {
-                    whole.insert(
-                        b.clone(),
-                        Affine {
-                            a: e.a.clone(),
-                            b: e0.clone(),
-                        },
-                    );
+                    whole.insert(b.clone(), Affine::new(e.a.clone(), e0.clone()));
                     nat.insert(b.clone(), rest);
                 }
             }
@@ -435,18 +400,10 @@ fn half_angle(s: &mut [Split]) -> bool {
                 whole.insert(b, e);
                 continue;
             }
-            let h = Affine {
-                a: &e.a * half(),
-                b: &e.b * half(),
-            };
+            let h = Affine::new(&e.a * half(), &e.b * half());
             *c = c.mul(&two_pow(&q(-1), &h));
-            let sign = if b.of == Of::Cos { q(1) } else { q(-1) };
-            let to = Base {
-                of: Of::Cos,
-                a: q(1),
-                b: sign,
-                k: &b.k * q(2),
-            };
+            let sign = q(if b.of == Of::Cos { 1 } else { -1 });
+            let to = Base::new(Of::Cos, q(1), sign, &b.k * q(2));
             *nat = merge(std::mem::take(nat), &Powers::from([(to, h)]));
             any = true;
         }
@@ -563,11 +520,7 @@ impl Integrand {
                 if b.of != Of::V {
                     return Err("g has a trigonometric base".into());
                 }
-                let composed = Base {
-                    a: &b.a + &b.b * &u.a,
-                    b: &b.b * &u.b,
-                    ..u.clone()
-                };
+                let composed = Base::new(u.of, &b.a + &b.b * &u.a, &b.b * &u.b, u.k.clone());
                 m.insert(composed, e.clone());
             }
             out.push((c.clone(), m));

@@ -7,7 +7,7 @@ use std::str::FromStr;
 use num_traits::{Signed, Zero};
 
 use super::CertificateError;
-use super::algebra::{Basis, ExpPoly, Poly, Q, Value, q};
+use super::algebra::{Basis, ExpPoly, Poly, Q, Value, half, q};
 use super::format::{self, Node, Proof};
 use super::integrand::{Affine, Base, Integrand, Of, Point};
 
@@ -65,7 +65,7 @@ fn base(b: &format::Base) -> Result<Base> {
     if bb.is_zero() || k.is_zero() {
         return fail("an integrand", "a base with b = 0 or k = 0");
     }
-    Ok(Base { of, a, b: bb, k })
+    Ok(Base::new(of, a, bb, k))
 }
 
 fn integrand(f: &format::Integrand) -> Result<Integrand> {
@@ -73,10 +73,7 @@ fn integrand(f: &format::Integrand) -> Result<Integrand> {
     for m in f {
         let mut pow = Integrand(vec![(constant(&m.c)?, Default::default())]);
         for x in &m.factors {
-            let e = Affine {
-                a: rational(&x.e[0])?,
-                b: rational(&x.e[1])?,
-            };
+            let e = Affine::new(rational(&x.e[0])?, rational(&x.e[1])?);
             pow = pow.mul(&Integrand::power(base(&x.base)?, e));
         }
         out.extend(pow.0);
@@ -85,10 +82,10 @@ fn integrand(f: &format::Integrand) -> Result<Integrand> {
 }
 
 fn point(s: &str) -> Result<Point> {
-    Point::parse(s).ok_or_else(|| Fail {
-        fact: "a bound".into(),
-        reason: format!("{s:?} is not a, a+b·√2 or r·π"),
-    })
+    Point::parse(s).map_or_else(
+        || fail("a bound", format!("{s:?} is not a, a+b·√2 or r·π")),
+        Ok,
+    )
 }
 
 /// What a side's evaluation needs of n: exponents that must be positive.
@@ -108,39 +105,27 @@ fn two_pi() -> Value {
 }
 
 fn sin_theta() -> Integrand {
-    let sin = Base {
-        of: Of::Sin,
-        a: Q::zero(),
-        b: q(1),
-        k: q(1),
-    };
-    Integrand::power(sin, Affine::constant(q(1)))
+    Integrand::power(
+        Base::new(Of::Sin, Q::zero(), q(1), q(1)),
+        Affine::constant(q(1)),
+    )
 }
 
 fn quarter_turn() -> [Point; 2] {
-    [
-        Point::Angle(Q::zero()),
-        Point::Angle(Q::new(1.into(), 2.into())),
-    ]
+    [Point::Angle(Q::zero()), Point::Angle(half())]
 }
 
 pub(super) fn eval(node: &Node, cx: &mut Conditions) -> Result<Value> {
     Ok(match node {
         Node::Constant { value } => constant(value)?,
-        Node::Sum { terms } => {
-            let mut acc = Value::rational(Q::zero());
-            for t in terms {
-                acc = acc.add(&eval(t, cx)?);
-            }
-            acc
-        }
-        Node::Product { factors } => {
-            let mut acc = Value::rational(q(1));
-            for t in factors {
-                acc = acc.mul(&eval(t, cx)?);
-            }
-            acc
-        }
+        Node::Sum { terms } => terms
+            .iter()
+            .try_fold(Value::rational(Q::zero()), |acc, t| {
+                Ok(acc.add(&eval(t, cx)?))
+            })?,
+        Node::Product { factors } => factors
+            .iter()
+            .try_fold(Value::rational(q(1)), |acc, t| Ok(acc.mul(&eval(t, cx)?)))?,
         Node::Quotient { num, den } => {
             let d = eval(den, cx)?;
             cx.written.push(d.num.clone());
