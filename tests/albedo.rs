@@ -7,6 +7,7 @@ use brdfnorm::albedo::{Route, both, phong, primary, radians, secondary, table};
 use brdfnorm::lobe::Lobe;
 use brdfnorm::lobe::float::energy_approx;
 use rug::float::Constant;
+use rug::ops::Pow;
 use rug::{Float, Rational};
 
 const P: u32 = 128;
@@ -231,4 +232,58 @@ fn the_command_line_tables_checks_and_refuses() {
     let out = run(&["albedo", "phong", "--n", "3", "--angles", "95"]);
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(String::from_utf8(out.stderr).unwrap().lines().count(), 1);
+}
+
+/// Theorem 2 of docs/math.md (§ Where does the energy peak?): for `phong-brdf` at real n ≥ 0,
+/// E does not increase with α. Checked on enclosures from both computations (Mallett–Yuksel's
+/// form or the recurrence, and the integral in R's frame), every 5°: each value's upper end is at
+/// most the lower end of the one before.
+#[test]
+fn phong_brdf_energy_does_not_rise_off_the_normal_for_n_at_least_0() {
+    for n in [0.0, 0.5, 3.7, 40.25] {
+        let nf = Float::with_val(P, n);
+        let mut before: Option<brdfnorm::numeric::Interval> = None;
+        for deg in (0..=85).step_by(5) {
+            let e = both(Lobe::PhongBrdf, &nf, &radians(f64::from(deg), P)).unwrap();
+            if let Some(b) = &before {
+                assert!(
+                    e.hi() <= b.lo(),
+                    "n = {n}: E rises at {deg}°: {e:?} after {b:?}"
+                );
+            }
+            before = Some(e);
+        }
+    }
+}
+
+/// Theorem 3 of docs/math.md: for `phong-brdf` at −1 < n < 0, E(α) > E(0) for every
+/// 0 < α < α*(n) = [π(n+2)/(K·(2/π)^(n+2))]^(1/n), K = √π·Γ(n/2 + ½)/Γ(n/2 + 1). The bound
+/// comes from Mallett and Yuksel's form; the check takes enclosures from both computations at
+/// α*/2 and at α*·0.99, and at n = −1/2 the value 18.3° the text quotes.
+#[test]
+fn phong_brdf_energy_rises_off_the_normal_for_negative_n_below_the_proved_angle() {
+    let pi = Float::with_val(P, Constant::Pi);
+    // (Below n = −0.65 the R-frame quadrature, the independent computation, does not converge
+    // at 128 bits: its t^n singularity at 0 is too strong for it.)
+    for n in [-0.6, -0.5, -0.25, -0.1] {
+        let nf = Float::with_val(P, n);
+        let h = Float::with_val(P, &nf / 2u32);
+        let k = Float::with_val(P, Float::with_val(P, &h + 0.5).gamma())
+            / Float::with_val(P, &h + 1u32).gamma()
+            * Float::with_val(P, pi.sqrt_ref());
+        let two_over_pi = Float::with_val(P, 2u32) / &pi;
+        let c = Float::with_val(P, &pi * Float::with_val(P, &nf + 2u32))
+            / (k * Float::with_val(P, two_over_pi.pow(Float::with_val(P, &nf + 2u32))));
+        let star = Float::with_val(P, c.pow(Float::with_val(P, nf.recip_ref())));
+        if n == -0.5 {
+            let deg = Float::with_val(P, &star * 180u32) / &pi;
+            assert!((deg.to_f64() - 18.3).abs() < 0.05, "α* = {deg}°");
+        }
+        let e0 = both(Lobe::PhongBrdf, &nf, &Float::with_val(P, 0)).unwrap();
+        for f in [0.5, 0.99] {
+            let a = Float::with_val(P, &star * f);
+            let e = both(Lobe::PhongBrdf, &nf, &a).unwrap();
+            assert!(e.lo() > e0.hi(), "n = {n}, α = {a}: {e:?} ≤ E(0) = {e0:?}");
+        }
+    }
 }
