@@ -287,3 +287,107 @@ fn phong_brdf_energy_rises_off_the_normal_for_negative_n_below_the_proved_angle(
         }
     }
 }
+
+/// `albedo --prove-max` splits each lobe's exponents where docs/math.md's theorems change, and
+/// backs each with what it computed: phong-brdf is refuted on (−2, −1] and (−1, 0) — the second
+/// with a counterexample enclosed above 1 by both computations — and proved on [0, B], where
+/// the enclosures never rise; Blinn–Phong stays open.
+#[test]
+fn prove_max_states_each_range_with_its_evidence() {
+    use brdfnorm::albedo::peak::{Evidence, Route, Status, findings};
+    let r = |v: i64| Rational::from(v);
+    let f = findings(Lobe::PhongBrdf, &r(-3), &r(64), &|| ()).unwrap();
+    let got: Vec<(Status, Route, &str, bool, &str, bool)> = f
+        .iter()
+        .map(|x| {
+            (
+                x.status,
+                x.route,
+                x.lo.as_str(),
+                x.lo_open,
+                x.hi.as_str(),
+                x.hi_open,
+            )
+        })
+        .collect();
+    assert_eq!(
+        got,
+        [
+            (Status::Undefined, Route::None, "-3", false, "-2", false),
+            (Status::Refuted, Route::Divergence, "-2", true, "-1", false),
+            (
+                Status::Refuted,
+                Route::SmallAngleGain,
+                "-1",
+                true,
+                "0",
+                true
+            ),
+            (
+                Status::Proved,
+                Route::Rearrangement,
+                "0",
+                false,
+                "64",
+                false
+            ),
+        ]
+    );
+    match &f[2].evidence {
+        Evidence::Ratio {
+            lo,
+            certified,
+            cross_checked,
+            alpha_star_deg,
+            ..
+        } => {
+            assert!(lo.parse::<f64>().unwrap() > 1.0, "{lo}");
+            assert!(*certified && *cross_checked);
+            assert!((alpha_star_deg.unwrap() - 18.307).abs() < 1e-3);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(
+        &f[3].evidence,
+        Evidence::NonIncreasing { holds: true, .. }
+    ));
+    // A range inside one theorem is one finding; Blinn–Phong is open everywhere.
+    let f = findings(Lobe::Phong, &r(0), &r(8), &|| ()).unwrap();
+    assert_eq!(f.len(), 1);
+    assert_eq!(
+        (f[0].status, f[0].route),
+        (Status::Proved, Route::Inclusion)
+    );
+    let f = findings(Lobe::BlinnPhong, &r(-1), &r(4), &|| ()).unwrap();
+    assert!(f.iter().all(|x| x.status == Status::Open));
+    // The command: exit 0 when all is proved, 1 when something is not, 2 for a bad range.
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_brdfnorm"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let o = run(&["albedo", "phong", "--prove-max", "--n", "0..=8"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("proved"));
+    let o = run(&[
+        "albedo",
+        "phong-brdf",
+        "--prove-max",
+        "--n",
+        "-0.5..=2",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v[0]["status"], "refuted");
+    assert_eq!(v[0]["evidence"]["kind"], "ratio");
+    assert_eq!(v[1]["status"], "proved");
+    let o = run(&["albedo", "--prove-max", "--n", "5..=1"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.starts_with("brdfnorm: ") && err.lines().count() == 1,
+        "{err}"
+    );
+}

@@ -25,6 +25,7 @@ mod error;
 mod incomplete_beta;
 mod integrals;
 pub mod maximum;
+pub mod peak;
 pub mod phong;
 
 use rug::Float;

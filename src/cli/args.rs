@@ -476,12 +476,13 @@ that is not a certificate (the others are still checked).")]
         after_help = "Examples:\n  brdfnorm albedo blinn-phong-brdf --n 16\n  brdfnorm albedo phong --n 10 --angles 0,45,80 --digits 30 --json\n  brdfnorm albedo blinn-phong --n 64 --out albedo-out\n  brdfnorm albedo --check-max --n 0..=256\n  brdfnorm albedo blinn-phong-brdf --table --n 1..=256 --angles 64 --format exr --out comp.exr\n  brdfnorm albedo phong --table --n 1,4,16 --angles 32 --ratio --format glsl"
     )]
     Albedo {
-        /// The lobe (all four with --check-max when omitted).
-        #[arg(value_enum, required_unless_present = "check_max")]
+        /// The lobe (all four with --check-max or --prove-max when omitted).
+        #[arg(value_enum, required_unless_present_any = ["check_max", "prove_max"])]
         lobe: Option<LobeArg>,
         /// The exponent (a number); with --check-max a range A..=B, ends real (default 0..=256);
-        /// with --table a list N1,N2,… or an integer range A..=B.
-        #[arg(long, allow_hyphen_values = true, required_unless_present = "check_max", value_parser = exponent_or_range)]
+        /// with --prove-max a range A..=B (default -4..=1024); with --table a list N1,N2,… or an
+        /// integer range A..=B.
+        #[arg(long, allow_hyphen_values = true, required_unless_present_any = ["check_max", "prove_max"], value_parser = exponent_or_range)]
         n: Option<ExponentOrRange>,
         /// Light angles in degrees, comma-separated, each in [0, 90); with --table, the number K
         /// of samples per row (uniform in cos α, at the texel centres (j + ½)/K).
@@ -509,6 +510,11 @@ that is not a certificate (the others are still checked).")]
         /// Decide for every n in the range whether E(α) ≤ E(0) for all α.
         #[arg(long)]
         check_max: bool,
+        /// What is proved of E(α) ≤ E(0) for all α, range by range of n: the theorem, its route,
+        /// and the evidence computed on enclosures (certified counterexamples where it fails).
+        /// Exit status 0 when every range is proved, 1 when one is refuted, open or undefined.
+        #[arg(long, conflicts_with_all = ["check_max", "table", "cross_check", "angles", "out", "step"])]
+        prove_max: bool,
         /// With --check-max: the step through the range (any positive real, default 1), e.g.
         /// `--n 0.5..=300 --step 0.25`.
         #[arg(long, requires = "check_max", value_parser = exponent)]

@@ -23,6 +23,7 @@ pub fn run(request: Request) -> Result<u8> {
         Request::Certify(r) => certify(r),
         Request::Bench(r) => bench(r),
         Request::AlbedoMax(r) => albedo_max(r),
+        Request::AlbedoPeak(r) => albedo_peak(r),
         Request::AlbedoTable(r) => albedo_table(r),
         Request::Albedo(r) => albedo(r),
         Request::Doc(r) => doc(r),
@@ -216,6 +217,30 @@ fn albedo_max(r: req::AlbedoMax) -> Result<u8> {
         studies::maximum_text(&verdicts)
     })?;
     Ok(u8::from(!verdicts.iter().all(|v| v.holds)))
+}
+
+fn albedo_peak(r: req::AlbedoPeak) -> Result<u8> {
+    let progress = spinner("proving".into(), r.json);
+    let mut findings = Vec::new();
+    for &lobe in &r.lobes {
+        findings.extend(albedo::peak::findings(
+            lobe,
+            &r.range.0,
+            &r.range.1,
+            &|| progress.inc(1),
+        )?);
+    }
+    progress.finish_and_clear();
+    print_out(&if r.json {
+        report::json_pretty(&findings)
+    } else {
+        studies::peak_text(&findings)
+    })?;
+    Ok(u8::from(
+        !findings
+            .iter()
+            .all(|f| f.status == albedo::peak::Status::Proved),
+    ))
 }
 
 fn albedo_table(r: req::AlbedoTable) -> Result<u8> {

@@ -165,6 +165,16 @@ pub struct Bench {
     pub json: bool,
 }
 
+/// `albedo --prove-max`.
+pub struct AlbedoPeak {
+    /// The lobes.
+    pub lobes: Vec<Lobe>,
+    /// The range of n, ends included.
+    pub range: (Rational, Rational),
+    /// One JSON document, no progress.
+    pub json: bool,
+}
+
 /// `albedo --check-max`.
 pub struct AlbedoMax {
     /// The lobes.
@@ -295,6 +305,8 @@ pub enum Request {
     Bench(Bench),
     /// `albedo --check-max`.
     AlbedoMax(AlbedoMax),
+    /// `albedo --prove-max`.
+    AlbedoPeak(AlbedoPeak),
     /// `albedo --table`.
     AlbedoTable(AlbedoTable),
     /// `albedo LOBE --n N`.
@@ -438,6 +450,7 @@ impl Request {
                 json,
                 out,
                 check_max,
+                prove_max,
                 step,
                 cross_check,
                 table,
@@ -447,6 +460,9 @@ impl Request {
                 let json = json.json;
                 if check_max {
                     return albedo_max(lobe.map(Lobe::from), n, step, json);
+                }
+                if prove_max {
+                    return albedo_peak(lobe.map(Lobe::from), n, json);
                 }
                 let (Some(lobe), Some(n)) = (lobe, n) else {
                     return Err(UsageError::Missing(
@@ -602,6 +618,37 @@ fn albedo_max(
     Ok(Request::AlbedoMax(AlbedoMax {
         lobes: lobe.map_or(Lobe::ALL.to_vec(), |l| vec![l]),
         ns: albedo::maximum::exponents(&a, &b, &step)?,
+        json,
+    }))
+}
+
+/// `albedo --prove-max`: the lobes and the range of n.
+fn albedo_peak(
+    lobe: Option<Lobe>,
+    n: Option<ExponentOrRange>,
+    json: bool,
+) -> Result<Request, UsageError> {
+    let (a, b): (Rational, Rational) = match n {
+        None => ((-4).into(), 1024.into()),
+        Some(ExponentOrRange::Range(r)) => (r.0.into(), r.1.into()),
+        Some(ExponentOrRange::RealRange(a, b)) => (a.value().clone(), b.value().clone()),
+        Some(ExponentOrRange::One(e)) => (e.value().clone(), e.value().clone()),
+        Some(list @ ExponentOrRange::List(_)) => {
+            return Err(UsageError::RangeNotAllowed {
+                what: "albedo --prove-max --n (a range A..=B)",
+                range: list.to_string(),
+            });
+        }
+    };
+    if a > b {
+        return Err(UsageError::RangeNotAllowed {
+            what: "albedo --prove-max --n (A ≤ B)",
+            range: format!("{a}..={b}"),
+        });
+    }
+    Ok(Request::AlbedoPeak(AlbedoPeak {
+        lobes: lobe.map_or(Lobe::ALL.to_vec(), |l| vec![l]),
+        range: (a, b),
         json,
     }))
 }

@@ -527,3 +527,97 @@ pub fn errors_at_text(lobe: Lobe, rows: &[crate::study::approximations::ErrorAt]
     }
     s
 }
+
+/// `albedo --prove-max`: per lobe and range of n, what is known of E(α) ≤ E(0) for every
+/// α ∈ [0°, 90°), how, and what was computed (docs/math.md, § Where does the energy peak?).
+pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
+    use crate::albedo::peak::{Evidence, Route, Status};
+    let mut s = String::from(
+        "Where does the energy peak? Is E(α) ≤ E(0) for every light angle α ∈ [0°, 90°)?\n\
+         Theorems 1–4 of docs/math.md, § Where does the energy peak?; enclosures at 128 bits.\n\n",
+    );
+    for f in findings {
+        let range = format!(
+            "n ∈ {}{}, {}{}",
+            if f.lo_open { "(" } else { "[" },
+            f.lo.replace('-', "−"),
+            f.hi.replace('-', "−"),
+            if f.hi_open { ")" } else { "]" }
+        );
+        let (status, claim) = match (f.status, f.route) {
+            (Status::Proved, Route::Inclusion) => (
+                "proved",
+                "E(α) < E(0) for 0 < α < 90°: the lune lies in R's cap, whose integral is E(0) (Theorem 1)",
+            ),
+            (Status::Proved, _) => (
+                "proved",
+                "E does not increase with α: two-point rearrangement of tⁿ₊ and t₊ (Theorem 2, Baernstein–Taylor 1976)",
+            ),
+            (Status::Refuted, Route::Divergence) => (
+                "refuted",
+                "E(0) = 2π/(n+2) is finite but E(α) = ∞ for every α > 0 (Theorem 4)",
+            ),
+            (Status::Refuted, _) => (
+                "refuted",
+                "E(α) > E(0) for 0 < α < α*(n): normalizing at L = N creates energy (Theorem 3)",
+            ),
+            (Status::Undefined, _) => ("undefined", "E(0) = ∞: nothing to normalize"),
+            (Status::Open, _) => ("open", "no proof known"),
+        };
+        s.push_str(&format!(
+            "{:<18} {:<24} {:<10} {claim}\n",
+            f.lobe.name(),
+            range,
+            status
+        ));
+        let detail = match &f.evidence {
+            Evidence::NonIncreasing {
+                ns,
+                step_deg,
+                holds,
+            } => format!(
+                "seen on enclosures (both computations, every {step_deg}° to 85°) at n = {}: {}",
+                ns.join(", ").replace('-', "−"),
+                if *holds {
+                    "never rises"
+                } else {
+                    "RISES — the theorem's check failed"
+                }
+            ),
+            Evidence::Ratio {
+                n,
+                alpha_deg,
+                alpha_star_deg,
+                lo,
+                hi,
+                certified,
+                cross_checked,
+            } => format!(
+                "{} at n = {}: E({alpha_deg:.3}°)/E(0) ∈ [{lo}, {hi}]{}{}",
+                if *certified {
+                    "certified counterexample"
+                } else {
+                    "estimate (not a bound)"
+                },
+                n.replace('-', "−"),
+                alpha_star_deg.map_or(String::new(), |a| format!(", α* = {a:.3}°")),
+                if *cross_checked {
+                    ", two independent computations"
+                } else {
+                    ", one computation (the second does not converge here)"
+                }
+            ),
+            Evidence::Infinite => {
+                "the arc R·V = 0 rises above the horizon, where the lobe is not integrable".into()
+            }
+            Evidence::Exact => String::new(),
+            Evidence::Scan => {
+                "evidence only: `brdfnorm albedo --check-max` scans for violations".into()
+            }
+        };
+        if !detail.is_empty() {
+            s.push_str(&format!("{:<18} {detail}\n", ""));
+        }
+    }
+    s
+}

@@ -1,0 +1,308 @@
+//! Where does the energy peak? For each lobe and range of exponents, what is known of the source
+//! note's assumption E(α) ≤ E(0) for every light angle α ∈ [0, π/2) (docs/math.md, § Where does
+//! the energy peak?), with the evidence computed on enclosures:
+//!
+//! - `phong`, n > −1: proved by inclusion — the lune the lobe is integrated over lies in the cap
+//!   {R·V ≥ 0}, whose integral is E(0);
+//! - `phong-brdf`, n ≥ 0: proved, E non-increasing, by two-point rearrangement (Baernstein and
+//!   Taylor 1976); the evidence is E on a 5° grid at the range's ends and middle, each enclosure
+//!   (from both computations) at most the one before;
+//! - `phong-brdf`, −1 < n < 0: refuted — E(α) > E(0) for 0 < α < α*(n); the evidence is a
+//!   certified counterexample, E(α*/2)/E(0) enclosed above 1;
+//! - `phong-brdf`, −2 < n ≤ −1: refuted — E(α) = ∞ for every α > 0;
+//! - the Blinn–Phong lobes: open. For n < 0 the evidence is an estimate (both computations,
+//!   whose quadrature bounds are estimates) of E(30°)/E(0), above 1; for n ≥ 0 only
+//!   `--check-max`'s scan.
+//!
+//! Where E(0) itself is infinite (`phong` at n ≤ −1, `phong-brdf` at n ≤ −2) there is nothing to
+//! normalize, and the range is reported as such.
+
+use rug::float::Constant;
+use rug::ops::Pow;
+use rug::{Float, Rational};
+use serde::Serialize;
+
+use super::{Result, both, radians, single};
+
+use crate::lobe::Lobe;
+use crate::numeric::Interval;
+
+/// Bits of the evidence's enclosures.
+const PREC: u32 = 128;
+
+/// What is known on a range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Status {
+    /// E(α) ≤ E(0) for every α and every n of the range, proved.
+    Proved,
+    /// The assumption fails at every n of the range, proved.
+    Refuted,
+    /// Not settled.
+    Open,
+    /// E(0) = ∞: the lobe cannot be normalized at all.
+    Undefined,
+}
+
+/// How it is known.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Route {
+    /// The lune lies in R's cap, whose integral is E(0) (Theorem 1).
+    Inclusion,
+    /// Two-point rearrangement of two non-decreasing functions of the cosine (Theorem 2).
+    Rearrangement,
+    /// Mallett and Yuksel's form bounded below near α = 0 (Theorem 3).
+    SmallAngleGain,
+    /// The lobe is not integrable across the arc R·V = 0 above the horizon (Theorem 4).
+    Divergence,
+    /// No proof known.
+    None,
+}
+
+/// What was computed for a range.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Evidence {
+    /// E every `step_deg` from 0° to 85° at each exponent of `ns`, enclosed by both
+    /// computations: whether each enclosure lies at or below the one before.
+    NonIncreasing {
+        /// The exponents, exact.
+        ns: Vec<String>,
+        /// The angle step, degrees.
+        step_deg: u32,
+        /// Whether every step was seen not to rise.
+        holds: bool,
+    },
+    /// E(α)/E(0) at one exponent and angle, enclosed; a certificate when its lower end is above
+    /// 1 and `certified`.
+    Ratio {
+        /// The exponent, exact.
+        n: String,
+        /// The angle, degrees.
+        alpha_deg: f64,
+        /// α*(n) of Theorem 3, degrees, when the angle was chosen from it.
+        alpha_star_deg: Option<f64>,
+        /// The enclosure's ends, 12 digits rounded outward.
+        lo: String,
+        /// Upper end.
+        hi: String,
+        /// Whether both computations' bounds are rigorous (the Phong lobes), or estimates.
+        certified: bool,
+        /// Whether the second, independent computation took part.
+        cross_checked: bool,
+    },
+    /// E(α) = ∞ for α > 0, by the argument of the theorem.
+    Infinite,
+    /// Nothing to compute: the argument is exact (an inclusion of domains, or E(0) = ∞).
+    Exact,
+    /// Nothing computed: `albedo --check-max` scans a range of n for violations.
+    Scan,
+}
+
+/// One range of exponents and what is known there.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Finding {
+    /// The lobe.
+    pub lobe: Lobe,
+    /// The range's lower end, exact, and whether it is excluded.
+    pub lo: String,
+    /// Whether `lo` is excluded.
+    pub lo_open: bool,
+    /// The upper end.
+    pub hi: String,
+    /// Whether `hi` is excluded.
+    pub hi_open: bool,
+    /// What is known.
+    pub status: Status,
+    /// How.
+    pub route: Route,
+    /// What was computed.
+    pub evidence: Evidence,
+}
+
+/// A range of n: (lo, lo excluded, hi, hi excluded); `None` for an unbounded end.
+type Piece = (Option<Rational>, bool, Option<Rational>, bool);
+
+/// The pieces of the lobe's exponents on which one statement holds, lowest first.
+fn pieces(lobe: Lobe) -> Vec<(Piece, Status, Route)> {
+    let r = |v: i64| Some(Rational::from(v));
+    match lobe {
+        Lobe::Phong => vec![
+            ((None, false, r(-1), false), Status::Undefined, Route::None),
+            ((r(-1), true, None, false), Status::Proved, Route::Inclusion),
+        ],
+        Lobe::PhongBrdf => vec![
+            ((None, false, r(-2), false), Status::Undefined, Route::None),
+            (
+                (r(-2), true, r(-1), false),
+                Status::Refuted,
+                Route::Divergence,
+            ),
+            (
+                (r(-1), true, r(0), true),
+                Status::Refuted,
+                Route::SmallAngleGain,
+            ),
+            (
+                (r(0), false, None, false),
+                Status::Proved,
+                Route::Rearrangement,
+            ),
+        ],
+        Lobe::BlinnPhong | Lobe::BlinnPhongBrdf => vec![
+            ((None, false, r(0), true), Status::Open, Route::None),
+            ((r(0), false, None, false), Status::Open, Route::None),
+        ],
+    }
+}
+
+/// The piece cut to [a, b], if they meet.
+fn clip(p: &Piece, a: &Rational, b: &Rational) -> Option<(Rational, bool, Rational, bool)> {
+    let (lo, lo_open) = match &p.0 {
+        Some(l) if l >= a => (l.clone(), p.1),
+        _ => (a.clone(), false),
+    };
+    let (hi, hi_open) = match &p.2 {
+        Some(h) if h <= b => (h.clone(), p.3),
+        _ => (b.clone(), false),
+    };
+    (lo < hi || (lo == hi && !lo_open && !hi_open)).then_some((lo, lo_open, hi, hi_open))
+}
+
+/// α*(n) = [π(n+2)/(K·(2/π)^(n+2))]^(1/n), K = √π·Γ(n/2 + ½)/Γ(n/2 + 1): for −1 < n < 0 and
+/// 0 < α < α*, `phong-brdf`'s E(α) exceeds E(0) (docs/math.md, Theorem 3).
+///
+/// ```
+/// use brdfnorm::albedo::peak::alpha_star;
+/// use rug::Float;
+/// let a = alpha_star(&Float::with_val(64, -0.5)).to_f64().to_degrees();
+/// assert!((a - 18.3).abs() < 0.05, "{a}");
+/// ```
+pub fn alpha_star(n: &Float) -> Float {
+    let p = n.prec();
+    let pi = Float::with_val(p, Constant::Pi);
+    let h = Float::with_val(p, n / 2u32);
+    let k = Float::with_val(p, Float::with_val(p, &h + 0.5).gamma())
+        / Float::with_val(p, &h + 1u32).gamma()
+        * Float::with_val(p, pi.sqrt_ref());
+    let n2 = Float::with_val(p, n + 2u32);
+    let two_over_pi = Float::with_val(p, Float::with_val(p, 2u32) / &pi);
+    let c = Float::with_val(p, &pi * &n2) / (k * Float::with_val(p, two_over_pi.pow(&n2)));
+    Float::with_val(p, c.pow(Float::with_val(p, n.recip_ref())))
+}
+
+/// 12 significant digits of an end, rounded outward.
+fn end(x: &Float, up: bool) -> String {
+    let r = if up {
+        rug::float::Round::Up
+    } else {
+        rug::float::Round::Down
+    };
+    x.to_string_radix_round(10, Some(12), r)
+}
+
+/// E(α)/E(0) at n, enclosed by both computations, or by the default one alone when the second
+/// does not converge (its quadrature cannot take the t^n singularity of n ≤ −0.65).
+fn ratio(lobe: Lobe, n: &Rational, alpha: &Float, star: Option<f64>) -> Result<Evidence> {
+    let nf = Float::with_val(PREC, n);
+    let zero = Float::with_val(PREC, 0);
+    let pair = |f: &dyn Fn(&Float) -> Result<Interval>| -> Result<Interval> {
+        Ok(f(alpha)?.div(&f(&zero)?))
+    };
+    let (q, cross) = match pair(&|a| both(lobe, &nf, a)) {
+        Ok(q) => (q, true),
+        Err(_) => (pair(&|a| single(lobe, &nf, a))?, false),
+    };
+    Ok(Evidence::Ratio {
+        n: n.to_string(),
+        alpha_deg: alpha.to_f64().to_degrees(),
+        alpha_star_deg: star,
+        lo: end(q.lo(), false),
+        hi: end(q.hi(), true),
+        certified: matches!(lobe, Lobe::Phong | Lobe::PhongBrdf),
+        cross_checked: cross,
+    })
+}
+
+/// Whether E, enclosed by both computations every 5° from 0° to 85°, never rises at n.
+fn non_increasing(lobe: Lobe, n: &Rational) -> Result<bool> {
+    let nf = Float::with_val(PREC, n);
+    let mut before: Option<Interval> = None;
+    for deg in (0..=85u32).step_by(5) {
+        let e = both(lobe, &nf, &radians(f64::from(deg), PREC))?;
+        if before.as_ref().is_some_and(|b| e.hi() > b.lo()) {
+            return Ok(false);
+        }
+        before = Some(e);
+    }
+    Ok(true)
+}
+
+/// What is known for the lobe on [a, b], range by range, with the evidence computed; `progress`
+/// once per range.
+///
+/// # Errors
+/// A computation of the evidence that does not converge.
+///
+/// ```
+/// use brdfnorm::albedo::peak::{Status, findings};
+/// use brdfnorm::lobe::Lobe;
+/// use rug::Rational;
+/// let f = findings(Lobe::Phong, &Rational::from(-3), &Rational::from(8), &|| ()).unwrap();
+/// let s: Vec<Status> = f.iter().map(|x| x.status).collect();
+/// assert_eq!(s, [Status::Undefined, Status::Proved]);
+/// assert_eq!((f[1].lo.as_str(), f[1].lo_open, f[1].hi.as_str()), ("-1", true, "8"));
+/// ```
+pub fn findings(
+    lobe: Lobe,
+    a: &Rational,
+    b: &Rational,
+    progress: &dyn Fn(),
+) -> Result<Vec<Finding>> {
+    let mut out = Vec::new();
+    for (piece, status, route) in pieces(lobe) {
+        let Some((lo, lo_open, hi, hi_open)) = clip(&piece, a, b) else {
+            continue;
+        };
+        let mid = Rational::from(&lo + &hi) / 2u32;
+        let evidence = match (status, route) {
+            (Status::Proved, Route::Rearrangement) => {
+                let mut ns = vec![lo.clone(), mid.clone(), hi.clone()];
+                ns.dedup();
+                let mut holds = true;
+                for n in &ns {
+                    holds &= non_increasing(lobe, n)?;
+                }
+                Evidence::NonIncreasing {
+                    ns: ns.iter().map(ToString::to_string).collect(),
+                    step_deg: 5,
+                    holds,
+                }
+            }
+            (_, Route::SmallAngleGain) => {
+                let star = alpha_star(&Float::with_val(PREC, &mid));
+                let alpha = Float::with_val(PREC, &star / 2u32);
+                ratio(lobe, &mid, &alpha, Some(star.to_f64().to_degrees()))?
+            }
+            (_, Route::Divergence) => Evidence::Infinite,
+            (Status::Open, _) if hi < 0 || (hi == 0 && hi_open) => {
+                ratio(lobe, &mid, &radians(30.0, PREC), None)?
+            }
+            (Status::Open, _) => Evidence::Scan,
+            _ => Evidence::Exact,
+        };
+        out.push(Finding {
+            lobe,
+            lo: lo.to_string(),
+            lo_open,
+            hi: hi.to_string(),
+            hi_open,
+            status,
+            route,
+            evidence,
+        });
+        progress();
+    }
+    Ok(out)
+}
