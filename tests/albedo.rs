@@ -291,7 +291,8 @@ fn phong_brdf_energy_rises_off_the_normal_for_negative_n_below_the_proved_angle(
 /// `albedo --prove-max` splits each lobe's exponents where docs/math.md's theorems change, and
 /// backs each with what it computed: phong-brdf is refuted on (−2, −1] and (−1, 0) — the second
 /// with a counterexample enclosed above 1 by both computations — and proved on [0, B], where
-/// the enclosures never rise; Blinn–Phong stays open.
+/// the enclosures never rise; Blinn–Phong is refuted below 0 and proved from 0; its BRDF lobe
+/// stays open.
 #[test]
 fn prove_max_states_each_range_with_its_evidence() {
     use brdfnorm::albedo::peak::{Evidence, Route, Status, findings};
@@ -358,7 +359,29 @@ fn prove_max_states_each_range_with_its_evidence() {
         (f[0].status, f[0].route),
         (Status::Proved, Route::Inclusion)
     );
+    // Blinn–Phong: refuted below 0, proved from 0 (Theorem 5); the estimates of E(30°)/E(0) on
+    // either side, from the two quadratures, agree with the theorem.
     let f = findings(Lobe::BlinnPhong, &r(-1), &r(4), &|| ()).unwrap();
+    let s: Vec<(Status, Route)> = f.iter().map(|x| (x.status, x.route)).collect();
+    assert_eq!(
+        s,
+        [
+            (Status::Refuted, Route::SingleCrossing),
+            (Status::Proved, Route::SingleCrossing)
+        ]
+    );
+    let ends = |e: &Evidence| match e {
+        Evidence::Ratio {
+            lo,
+            hi,
+            certified: false,
+            ..
+        } => (lo.parse::<f64>().unwrap(), hi.parse::<f64>().unwrap()),
+        other => panic!("{other:?}"),
+    };
+    assert!(ends(&f[0].evidence).0 > 1.0 && ends(&f[1].evidence).1 < 1.0);
+    // The BRDF lobe stays open.
+    let f = findings(Lobe::BlinnPhongBrdf, &r(-1), &r(4), &|| ()).unwrap();
     assert!(f.iter().all(|x| x.status == Status::Open));
     // The command: exit 0 when all is proved, 1 when something is not, 2 for a bad range.
     let run = |args: &[&str]| {

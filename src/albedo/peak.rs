@@ -10,9 +10,12 @@
 //! - `phong-brdf`, −1 < n < 0: refuted — E(α) > E(0) for 0 < α < α*(n); the evidence is a
 //!   certified counterexample, E(α*/2)/E(0) enclosed above 1;
 //! - `phong-brdf`, −2 < n ≤ −1: refuted — E(α) = ∞ for every α > 0;
-//! - the Blinn–Phong lobes: open. For n < 0 the evidence is an estimate (both computations,
-//!   whose quadrature bounds are estimates) of E(30°)/E(0), above 1; for n ≥ 0 only
-//!   `--check-max`'s scan.
+//! - `blinn-phong`: proved for n ≥ 0 (flat at n = 0) and refuted for n < 0, by a single
+//!   crossing in u = N·H: E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du with D ≥ 0 below u₀ = 1/√2 and
+//!   ≤ 0 above; the evidence is an estimate (both computations, whose quadrature bounds are
+//!   estimates) of E(30°)/E(0) in the middle of the range;
+//! - `blinn-phong-brdf`: open. For n < 0 the evidence is such an estimate, above 1; for n ≥ 0
+//!   only `--check-max`'s scan.
 //!
 //! Where E(0) itself is infinite (`phong` at n ≤ −1, `phong-brdf` at n ≤ −2) there is nothing to
 //! normalize, and the range is reported as such.
@@ -56,6 +59,8 @@ pub enum Route {
     SmallAngleGain,
     /// The lobe is not integrable across the arc R·V = 0 above the horizon (Theorem 4).
     Divergence,
+    /// E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du over u = N·H, D changing sign once at u₀ (Theorem 5).
+    SingleCrossing,
     /// No proof known.
     None,
 }
@@ -150,7 +155,19 @@ fn pieces(lobe: Lobe) -> Vec<(Piece, Status, Route)> {
                 Route::Rearrangement,
             ),
         ],
-        Lobe::BlinnPhong | Lobe::BlinnPhongBrdf => vec![
+        Lobe::BlinnPhong => vec![
+            (
+                (None, false, r(0), true),
+                Status::Refuted,
+                Route::SingleCrossing,
+            ),
+            (
+                (r(0), false, None, false),
+                Status::Proved,
+                Route::SingleCrossing,
+            ),
+        ],
+        Lobe::BlinnPhongBrdf => vec![
             ((None, false, r(0), true), Status::Open, Route::None),
             ((r(0), false, None, false), Status::Open, Route::None),
         ],
@@ -192,14 +209,20 @@ pub fn alpha_star(n: &Float) -> Float {
     Float::with_val(p, c.pow(Float::with_val(p, n.recip_ref())))
 }
 
-/// 12 significant digits of an end, rounded outward.
+/// 12 significant digits of an end, rounded outward, written positionally (0.866…, 1.02…).
 fn end(x: &Float, up: bool) -> String {
-    let r = if up {
-        rug::float::Round::Up
-    } else {
-        rug::float::Round::Down
+    use rug::float::Round;
+    let (neg, digits, exp) =
+        x.to_sign_string_exp_round(10, Some(12), if up { Round::Up } else { Round::Down });
+    let digits = digits.trim_end_matches('0');
+    let exp = exp.unwrap_or(0);
+    let body = match usize::try_from(exp) {
+        Ok(e) if e >= digits.len() => format!("{digits}{}", "0".repeat(e - digits.len())),
+        Ok(0) => format!("0.{digits}"),
+        Ok(e) => format!("{}.{}", &digits[..e], &digits[e..]),
+        Err(_) => format!("0.{}{digits}", "0".repeat(exp.unsigned_abs() as usize)),
     };
-    x.to_string_radix_round(10, Some(12), r)
+    format!("{}{body}", if neg { "-" } else { "" })
 }
 
 /// E(α)/E(0) at n, enclosed by both computations, or by the default one alone when the second
@@ -289,6 +312,7 @@ pub fn findings(
             (Status::Open, _) if hi < 0 || (hi == 0 && hi_open) => {
                 ratio(lobe, &mid, &radians(30.0, PREC), None)?
             }
+            (_, Route::SingleCrossing) => ratio(lobe, &mid, &radians(30.0, PREC), None)?,
             (Status::Open, _) => Evidence::Scan,
             _ => Evidence::Exact,
         };

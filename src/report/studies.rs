@@ -534,7 +534,7 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
     use crate::albedo::peak::{Evidence, Route, Status};
     let mut s = String::from(
         "Where does the energy peak? Is E(α) ≤ E(0) for every light angle α ∈ [0°, 90°)?\n\
-         Theorems 1–4 of docs/math.md, § Where does the energy peak?; enclosures at 128 bits.\n\n",
+         Theorems 1–5 of docs/math.md, § Where does the energy peak?; enclosures at 128 bits.\n\n",
     );
     for f in findings {
         let range = format!(
@@ -549,9 +549,17 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
                 "proved",
                 "E(α) < E(0) for 0 < α < 90°: the lune lies in R's cap, whose integral is E(0) (Theorem 1)",
             ),
+            (Status::Proved, Route::SingleCrossing) => (
+                "proved",
+                "E(α) < E(0) for n > 0, α > 0 (equal at n = 0): E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du over u = N·H, D ≥ 0 below u₀ = 1/√2, ≤ 0 above (Theorem 5)",
+            ),
             (Status::Proved, _) => (
                 "proved",
                 "E does not increase with α: two-point rearrangement of tⁿ₊ and t₊ (Theorem 2, Baernstein–Taylor 1976)",
+            ),
+            (Status::Refuted, Route::SingleCrossing) => (
+                "refuted",
+                "E(α) > E(0) for every α > 0: the single crossing of Theorem 5 with uⁿ − u₀ⁿ of the other sign",
             ),
             (Status::Refuted, Route::Divergence) => (
                 "refuted",
