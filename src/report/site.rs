@@ -487,6 +487,41 @@ fn albedo_pages() -> Result<Vec<Page>> {
          (the full run over 0..=256 finds no violation either):\n\n```text\n{}```",
         super::studies::maximum_text(&verdicts)
     );
+    // What is proved of it (`albedo --prove-max`), and the curves of the exponents where it
+    // fails: phong-brdf for −1 < n < 0 (Theorem 3), blinn-phong for n < 0 (Theorem 5).
+    let mut findings = Vec::new();
+    for lobe in Lobe::ALL {
+        findings.extend(crate::albedo::peak::findings(
+            lobe,
+            &(-4).into(),
+            &1024.into(),
+            &|| {},
+        )?);
+    }
+    let _ = writeln!(
+        s,
+        "\n## Where does the energy peak?\n\nWhat is proved, range by range of n \
+         (`brdfnorm albedo --prove-max`; the theorems and their proofs are in docs/math.md, \
+         § Where does the energy peak?):\n\n```text\n{}```\n\nWhere the assumption fails the \
+         normalized lobe reflects more than it receives. Below, the albedo F(n)·E(α) of the \
+         normalized lobe rises above 1 for n < 0. The Blinn–Phong BRDF lobe is still open.\n",
+        super::studies::peak_text(&findings)
+    );
+    for (lobe, ns) in [
+        (Lobe::PhongBrdf, [-0.75, -0.5, -0.25, 0.0, 1.0]),
+        (Lobe::BlinnPhong, [-1.0, -0.5, 0.0, 0.5, 2.0]),
+    ] {
+        let curves = crate::albedo::curves(lobe, &ns, 1.0)?;
+        let name = format!("albedo/peak-{lobe}.svg");
+        pages.push(svg_page(
+            name.clone(),
+            crate::report::chart::albedo(lobe, &curves),
+        )?);
+        let _ = writeln!(
+            s,
+            "### {lobe} around n = 0\n\n![{lobe} around n = 0]({name})\n"
+        );
+    }
     pages.push(Page {
         path: "albedo.md".into(),
         text: s,
