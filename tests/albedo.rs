@@ -344,7 +344,8 @@ fn prove_max_states_each_range_with_its_evidence() {
         } => {
             assert!(lo.parse::<f64>().unwrap() > 1.0, "{lo}");
             assert!(*certified && *cross_checked);
-            assert!((alpha_star_deg.unwrap() - 18.307).abs() < 1e-3);
+            let a: f64 = alpha_star_deg.as_ref().unwrap().parse().unwrap();
+            assert!((a - 18.31).abs() < 1e-2, "{a}");
         }
         other => panic!("{other:?}"),
     }
@@ -352,7 +353,26 @@ fn prove_max_states_each_range_with_its_evidence() {
         &f[3].evidence,
         Evidence::NonIncreasing { holds: true, .. }
     ));
-    // A range inside one theorem is one finding; Blinn–Phong is open everywhere.
+    // Just below 0 the gain is 10⁻¹³⁸ of E(0) at α*/2: the enclosure is taken at the bits the
+    // theorem's bound asks for, and still lies above 1.
+    let tiny = Rational::from((-1, 100));
+    let f = findings(Lobe::PhongBrdf, &tiny, &tiny, &|| ()).unwrap();
+    match &f[0].evidence {
+        Evidence::Ratio {
+            bits,
+            above_one,
+            excess_lo,
+            ..
+        } => {
+            assert!(
+                *bits > 500 && *above_one == Some(true),
+                "{bits} {above_one:?}"
+            );
+            assert!(excess_lo.parse::<f64>().unwrap() > 0.0, "{excess_lo}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // A range inside one theorem is one finding.
     let f = findings(Lobe::Phong, &r(0), &r(8), &|| ()).unwrap();
     assert_eq!(f.len(), 1);
     assert_eq!(

@@ -30,8 +30,11 @@ use super::{Result, both, radians, single};
 use crate::lobe::Lobe;
 use crate::numeric::Interval;
 
-/// Bits of the evidence's enclosures.
+/// Bits of the evidence's enclosures (at least).
 const PREC: u32 = 128;
+
+/// The most bits a counterexample is computed at.
+const MAX_BITS: u32 = 8192;
 
 /// What is known on a range.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -84,14 +87,21 @@ pub enum Evidence {
     Ratio {
         /// The exponent, exact.
         n: String,
-        /// The angle, degrees.
-        alpha_deg: f64,
-        /// α*(n) of Theorem 3, degrees, when the angle was chosen from it.
-        alpha_star_deg: Option<f64>,
+        /// The angle, degrees, 4 digits.
+        alpha_deg: String,
+        /// α*(n) of Theorem 3, degrees, 4 digits, when the angle was chosen from it.
+        alpha_star_deg: Option<String>,
         /// The enclosure's ends, 12 digits rounded outward.
         lo: String,
         /// Upper end.
         hi: String,
+        /// The precision of the enclosure.
+        bits: u32,
+        /// Whether the enclosure lies above 1 (`true`), below (`false`), or neither (`null`).
+        above_one: Option<bool>,
+        /// The lower end of E(α)/E(0) − 1, 6 digits rounded down: the gain, when it is too small
+        /// for `lo` to show.
+        excess_lo: String,
         /// Whether both computations' bounds are rigorous (the Phong lobes), or estimates.
         certified: bool,
         /// Whether the second, independent computation took part.
@@ -99,6 +109,15 @@ pub enum Evidence {
     },
     /// E(α) = ∞ for α > 0, by the argument of the theorem.
     Infinite,
+    /// Theorem 3's gain at α*/2 is below 2^(−8192)·E(0) (n just below 0): not computed.
+    TooFine {
+        /// The exponent, exact.
+        n: String,
+        /// α*(n), degrees, 4 digits.
+        alpha_star_deg: String,
+        /// The bits it would take.
+        bits: u32,
+    },
     /// Nothing to compute: the argument is exact (an inclusion of domains, or E(0) = ∞).
     Exact,
     /// Nothing computed: `albedo --check-max` scans a range of n for violations.
@@ -199,14 +218,25 @@ fn clip(p: &Piece, a: &Rational, b: &Rational) -> Option<(Rational, bool, Ration
 pub fn alpha_star(n: &Float) -> Float {
     let p = n.prec();
     let pi = Float::with_val(p, Constant::Pi);
-    let h = Float::with_val(p, n / 2u32);
-    let k = Float::with_val(p, Float::with_val(p, &h + 0.5).gamma())
-        / Float::with_val(p, &h + 1u32).gamma()
-        * Float::with_val(p, pi.sqrt_ref());
+    let k = k_of(n);
     let n2 = Float::with_val(p, n + 2u32);
     let two_over_pi = Float::with_val(p, Float::with_val(p, 2u32) / &pi);
     let c = Float::with_val(p, &pi * &n2) / (k * Float::with_val(p, two_over_pi.pow(&n2)));
     Float::with_val(p, c.pow(Float::with_val(p, n.recip_ref())))
+}
+
+/// An angle in degrees, 4 significant digits (α* can be 10⁻⁶⁰⁰°).
+fn degrees(a: &Float) -> String {
+    let d = Float::with_val(a.prec(), a * 180u32) / Float::with_val(a.prec(), Constant::Pi);
+    d.to_string_radix(10, Some(4))
+}
+
+/// K = √π·Γ(n/2 + ½)/Γ(n/2 + 1) of Theorem 3, at n's precision.
+fn k_of(n: &Float) -> Float {
+    let p = n.prec();
+    let h = Float::with_val(p, n / 2u32);
+    Float::with_val(p, Float::with_val(p, &h + 0.5).gamma()) / Float::with_val(p, &h + 1u32).gamma()
+        * Float::with_val(p, Float::with_val(p, Constant::Pi).sqrt())
 }
 
 /// 12 significant digits of an end, rounded outward, written positionally (0.866…, 1.02…).
@@ -225,27 +255,64 @@ fn end(x: &Float, up: bool) -> String {
     format!("{}{body}", if neg { "-" } else { "" })
 }
 
-/// E(α)/E(0) at n, enclosed by both computations, or by the default one alone when the second
-/// does not converge (its quadrature cannot take the t^n singularity of n ≤ −0.65).
-fn ratio(lobe: Lobe, n: &Rational, alpha: &Float, star: Option<f64>) -> Result<Evidence> {
-    let nf = Float::with_val(PREC, n);
-    let zero = Float::with_val(PREC, 0);
-    let pair = |f: &dyn Fn(&Float) -> Result<Interval>| -> Result<Interval> {
-        Ok(f(alpha)?.div(&f(&zero)?))
+/// E(α)/E(0) at n, enclosed at `prec` bits by both computations, or by the default one alone
+/// above 512 bits or when the second does not converge (its quadrature cannot take the tⁿ
+/// singularity of n ≤ −0.65).
+fn ratio(
+    lobe: Lobe,
+    n: &Rational,
+    alpha: &dyn Fn(u32) -> Float,
+    star: Option<String>,
+    prec: u32,
+) -> Result<Evidence> {
+    let nf = Float::with_val(prec, n);
+    let (a, zero) = (alpha(prec), Float::with_val(prec, 0));
+    let pair =
+        |f: &dyn Fn(&Float) -> Result<Interval>| -> Result<Interval> { Ok(f(&a)?.div(&f(&zero)?)) };
+    let crossed = (prec <= 512).then(|| pair(&|x| both(lobe, &nf, x)));
+    let (q, cross) = match crossed {
+        Some(Ok(q)) => (q, true),
+        _ => (pair(&|x| single(lobe, &nf, x))?, false),
     };
-    let (q, cross) = match pair(&|a| both(lobe, &nf, a)) {
-        Ok(q) => (q, true),
-        Err(_) => (pair(&|a| single(lobe, &nf, a))?, false),
+    let above_one = if *q.lo() > 1 {
+        Some(true)
+    } else if *q.hi() < 1 {
+        Some(false)
+    } else {
+        None
     };
+    let excess = Float::with_val(prec, q.lo() - 1u32);
     Ok(Evidence::Ratio {
         n: n.to_string(),
-        alpha_deg: alpha.to_f64().to_degrees(),
+        alpha_deg: degrees(&a),
         alpha_star_deg: star,
         lo: end(q.lo(), false),
         hi: end(q.hi(), true),
+        bits: prec,
+        above_one,
+        excess_lo: excess.to_string_radix_round(10, Some(6), rug::float::Round::Down),
         certified: matches!(lobe, Lobe::Phong | Lobe::PhongBrdf),
         cross_checked: cross,
     })
+}
+
+/// Theorem 3's test angle α = min(α*, π/2)/2 at n, and the bits that resolve its gain: the
+/// theorem's lower bound on (E(α) − E(0))/E(0), [K(2α/π)^(n+2)/(n+2) − πα²]/(2π), with 64 bits
+/// to spare.
+fn gain_angle(n: &Rational) -> (Float, u32) {
+    let nf = Float::with_val(64, n);
+    let pi = Float::with_val(64, Constant::Pi);
+    let a = Float::with_val(64, alpha_star(&nf).min(&Float::with_val(64, &pi / 2u32))) / 2u32;
+    let n2 = Float::with_val(64, &nf + 2u32);
+    let lift = Float::with_val(64, Float::with_val(64, &a * 2u32) / &pi).pow(&n2);
+    let gain = (Float::with_val(64, &k_of(&nf) * lift) / &n2
+        - Float::with_val(64, &pi * Float::with_val(64, a.square_ref())))
+        / Float::with_val(64, &pi * 2u32);
+    let bits = gain.get_exp().map_or(i64::MAX, |e| 64 - i64::from(e));
+    (
+        a,
+        u32::try_from(bits.max(i64::from(PREC))).unwrap_or(u32::MAX),
+    )
 }
 
 /// Whether E, enclosed by both computations every 5° from 0° to 85°, never rises at n.
@@ -304,15 +371,23 @@ pub fn findings(
                 }
             }
             (_, Route::SmallAngleGain) => {
-                let star = alpha_star(&Float::with_val(PREC, &mid));
-                let alpha = Float::with_val(PREC, &star / 2u32);
-                ratio(lobe, &mid, &alpha, Some(star.to_f64().to_degrees()))?
+                let star = degrees(&alpha_star(&Float::with_val(64, &mid)));
+                let (a, bits) = gain_angle(&mid);
+                if bits > MAX_BITS {
+                    Evidence::TooFine {
+                        n: mid.to_string(),
+                        alpha_star_deg: star,
+                        bits,
+                    }
+                } else {
+                    ratio(lobe, &mid, &|p| Float::with_val(p, &a), Some(star), bits)?
+                }
             }
             (_, Route::Divergence) => Evidence::Infinite,
             (Status::Open, _) if hi < 0 || (hi == 0 && hi_open) => {
-                ratio(lobe, &mid, &radians(30.0, PREC), None)?
+                ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?
             }
-            (_, Route::SingleCrossing) => ratio(lobe, &mid, &radians(30.0, PREC), None)?,
+            (_, Route::SingleCrossing) => ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?,
             (Status::Open, _) => Evidence::Scan,
             _ => Evidence::Exact,
         };

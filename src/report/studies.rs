@@ -598,22 +598,41 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
                 alpha_star_deg,
                 lo,
                 hi,
+                bits,
+                above_one,
+                excess_lo,
                 certified,
                 cross_checked,
             } => format!(
-                "{} at n = {}: E({alpha_deg:.3}°)/E(0) ∈ [{lo}, {hi}]{}{}",
-                if *certified {
-                    "certified counterexample"
-                } else {
-                    "estimate (not a bound)"
+                "{} at n = {}: E({alpha_deg}°)/E(0) ∈ [{lo}, {hi}] at {bits} bits{}{}{}",
+                match (certified, above_one) {
+                    (true, Some(true)) => "certified counterexample",
+                    (true, Some(false)) => "enclosure below 1",
+                    (true, None) => "enclosure that does not separate the ratio from 1",
+                    (false, _) => "estimate (not a bound)",
                 },
                 n.replace('-', "−"),
-                alpha_star_deg.map_or(String::new(), |a| format!(", α* = {a:.3}°")),
+                if *above_one == Some(true) && (lo == "1" || lo.starts_with("1.000")) {
+                    format!(", E(α)/E(0) − 1 ≥ {excess_lo}")
+                } else {
+                    String::new()
+                },
+                alpha_star_deg
+                    .as_ref()
+                    .map_or(String::new(), |a| format!(", α* = {a}°")),
                 if *cross_checked {
                     ", two independent computations"
                 } else {
-                    ", one computation (the second does not converge here)"
+                    ", one computation (the second does not converge here, or not at this precision)"
                 }
+            ),
+            Evidence::TooFine {
+                n,
+                alpha_star_deg,
+                bits,
+            } => format!(
+                "at n = {}, α* = {alpha_star_deg}° and the gain needs {bits} bits: not computed",
+                n.replace('-', "−")
             ),
             Evidence::Infinite => {
                 "the arc R·V = 0 rises above the horizon, where the lobe is not integrable".into()
