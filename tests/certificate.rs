@@ -441,3 +441,84 @@ fn a_substitution_whose_map_turns_on_the_interval_is_rejected() {
     assert_eq!(at, step);
     assert!(reason.contains("not monotone"), "{reason}");
 }
+
+/// One step `lhs = rhs` with no domain, as JSON.
+fn one_step(lhs: &str, rhs: &str) -> String {
+    format!(
+        r#"{{"format": "brdfnorm-certificate", "version": 2, "derivation": "x",
+        "steps": [{{"step": 1, "subject": "I", "domain": {{"lower_bound": null, "excluded": []}},
+        "lhs": {lhs}, "rhs": {rhs}}}]}}"#
+    )
+}
+
+fn from_json(json: &str) -> Certificate {
+    serde_json::from_str(json).unwrap_or_else(|e| panic!("{e}\n{json}"))
+}
+
+/// The false certificates of an independent review (one each for the holes it found), all
+/// rejected: F = v + v·(2v)⁻¹, which is v + ½, "proved" ∫₀¹ 1 dt = 3/2 when its value at 0 took
+/// the first vanishing base only; F = v^(n+1)·(2v)⁻¹ = vⁿ/2 evading the convergence condition;
+/// 2^(2³²) read as 1; π to a power beyond i64's reach.
+#[test]
+fn the_reviews_false_certificates_are_rejected() {
+    let v = |b: &str, e0: &str, e1: &str| {
+        format!(r#"{{"of": "v", "a": "0", "b": "{b}", "e": ["{e0}", "{e1}"]}}"#)
+    };
+    let integral = |f: &str, anti: &str| {
+        format!(
+            r#"{{"node": "integral", "var": "t", "lo": "0", "hi": "1", "f": {f},
+            "proof": {{"by": "antiderivative", "antiderivative": {anti}}}}}"#
+        )
+    };
+    let one = r#"[{"num": ["1"]}]"#;
+    let constant = |c: &str| format!(r#"{{"node": "constant", "value": [{{"num": ["{c}"]}}]}}"#);
+    // ∫₀¹ 1 dt = 3/2: F(0) is ½, not 0.
+    let anti = format!(
+        r#"[{{"c": {one}, "factors": [{}]}}, {{"c": {one}, "factors": [{}, {}]}}]"#,
+        v("1", "0", "1"),
+        v("1", "0", "1"),
+        v("2", "0", "-1")
+    );
+    let f = format!(r#"[{{"c": {one}, "factors": []}}]"#);
+    let c = from_json(&one_step(&integral(&f, &anti), &constant("3/2")));
+    let (at, fact, _) = rejected(&c);
+    assert_eq!((at, fact.as_str()), (1, "the two sides"));
+    // The same F gives the true value 1.
+    let c = from_json(&one_step(&integral(&f, &anti), &constant("1")));
+    assert_eq!(check(&c).unwrap().steps, 1);
+    // ∫₀¹ (n/2)·v^(n−1) dv = ½ for n > −1: F = vⁿ/2 needs n > 0 at 0.
+    let anti = format!(
+        r#"[{{"c": {one}, "factors": [{}, {}]}}]"#,
+        v("1", "1", "1"),
+        v("2", "0", "-1")
+    );
+    let f = format!(
+        r#"[{{"c": [{{"num": ["0", "1/2"]}}], "factors": [{}]}}]"#,
+        v("1", "1", "-1")
+    );
+    let json = one_step(&integral(&f, &anti), &constant("1/2"))
+        .replace(r#""lower_bound": null"#, r#""lower_bound": "-1""#);
+    let (_, fact, reason) = rejected(&from_json(&json));
+    assert_eq!(fact, "a convergence condition");
+    assert!(reason.contains("n > 0"), "{reason}");
+    // 2^(2³²) = 1.
+    let huge = r#"{"node": "constant", "value": [{"num": ["1"], "two": ["0", "4294967296"]}]}"#;
+    let (_, fact, _) = rejected(&from_json(&one_step(huge, &constant("1"))));
+    assert_eq!(fact, "the two sides");
+    // π^(2⁶²)·π^(2⁶²) is refused before it is multiplied.
+    let pi = r#"{"node": "constant", "value": [{"num": ["1"], "pi": 4611686018427387904}]}"#;
+    let prod = format!(r#"{{"node": "product", "factors": [{pi}, {pi}]}}"#);
+    let (_, fact, reason) = rejected(&from_json(&one_step(&prod, &constant("1"))));
+    assert_eq!(fact, "a constant");
+    assert!(reason.contains("beyond"), "{reason}");
+    // A misspelled field is not read as an absent one: `factor` for `factors` would make a
+    // monomial a constant.
+    let typo = one_step(
+        &integral(
+            &format!(r#"[{{"c": {one}, "factor": [{}]}}]"#, v("1", "1", "0")),
+            "[]",
+        ),
+        &constant("1"),
+    );
+    assert!(serde_json::from_str::<Certificate>(&typo).is_err());
+}

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, ToPrimitive, Zero};
+use num_traits::{ToPrimitive, Zero};
 
 /// A rational number.
 pub type Q = BigRational;
@@ -104,28 +104,41 @@ impl Basis {
             two_b: Q::zero(),
         }
     }
-    /// π^pi·2^(a·n + b) as a basis element and the rational 2^floor(b) split off.
+    /// π^pi·2^(a·n + b) as a basis element and the rational 2^floor(b) split off — kept whole
+    /// when |floor(b)| is too large to write out (the basis is then not normalized, which can only
+    /// make two equal values look different, never two different ones equal).
     pub(super) fn new(pi: i64, a: Q, b: Q) -> (Basis, Q) {
         let fl = b.floor();
-        let k = fl.to_integer().to_i64().unwrap_or(0);
-        let two_b = b - fl;
-        let factor = if k >= 0 {
-            q(1) * Q::from_integer(BigInt::from(2).pow(k as u32))
-        } else {
-            Q::new(BigInt::one(), BigInt::from(2).pow((-k) as u32))
+        let Some(k) = fl
+            .to_integer()
+            .to_i32()
+            .filter(|k| k.unsigned_abs() <= 100_000)
+        else {
+            return (
+                Basis {
+                    pi,
+                    two_a: a,
+                    two_b: b,
+                },
+                q(1),
+            );
         };
+        let two_k = Q::from_integer(BigInt::from(2).pow(k.unsigned_abs()));
+        let factor = if k >= 0 { two_k } else { two_k.recip() };
         (
             Basis {
                 pi,
                 two_a: a,
-                two_b,
+                two_b: b - fl,
             },
             factor,
         )
     }
     fn mul(&self, o: &Basis) -> (Basis, Q) {
+        // Powers of π are capped at parse time (|pi| ≤ 10⁶ per term), so a sum cannot reach the
+        // end of i64 in any certificate that fits in memory.
         Basis::new(
-            self.pi + o.pi,
+            self.pi.saturating_add(o.pi),
             &self.two_a + &o.two_a,
             &self.two_b + &o.two_b,
         )

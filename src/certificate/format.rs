@@ -11,6 +11,7 @@ pub const VERSION: u32 = 2;
 
 /// The certificate of one derivation: a proof for each step proved for all n.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Certificate {
     /// Always [`FORMAT`].
     pub format: String,
@@ -27,6 +28,7 @@ pub struct Certificate {
 
 /// A step the certificate does not carry.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Uncertified {
     /// The step's number.
     pub step: usize,
@@ -36,6 +38,7 @@ pub struct Uncertified {
 
 /// `lhs = rhs` for every n of `domain`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Step {
     /// The step's number in the derivation (1-based).
     pub step: usize,
@@ -51,6 +54,7 @@ pub struct Step {
 
 /// n > lower_bound (if given) and n ∉ excluded.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Domain {
     /// L of n > L, a rational (`"-1"`, `"3/2"`).
     pub lower_bound: Option<String>,
@@ -61,6 +65,7 @@ pub struct Domain {
 /// c(n)·π^pi·2^(a·n + b) with c(n) = num(n)/den(n) and `two` = `[a, b]`, polynomials lowest
 /// degree first.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Term {
     /// The numerator's coefficients (rationals), lowest degree first.
     pub num: Vec<String>,
@@ -85,6 +90,7 @@ pub type Constant = Vec<Term>;
 /// The base of a factor in the integral's variable v: a + b·v (`of` = `"v"`), a + b·cos(k·v)
 /// (`"cos"`) or a + b·sin(k·v) (`"sin"`); a, b, k rationals.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Base {
     /// `v`, `cos` or `sin`.
     pub of: String,
@@ -101,18 +107,48 @@ fn one() -> String {
     "1".into()
 }
 
-/// base^e, e = [a, b] for a·n + b.
+/// (a + b·w)^e, w = v, cos(k·v) or sin(k·v), e = [a, b] for a·n + b.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Factor {
-    /// The base.
-    #[serde(flatten)]
-    pub base: Base,
+    /// `v`, `cos` or `sin`.
+    pub of: String,
+    /// a.
+    pub a: String,
+    /// b.
+    pub b: String,
+    /// k (1 for `v`).
+    #[serde(default = "one")]
+    pub k: String,
     /// The exponent.
     pub e: [String; 2],
 }
 
+impl Factor {
+    /// base^e.
+    pub fn new(base: Base, e: [String; 2]) -> Factor {
+        Factor {
+            of: base.of,
+            a: base.a,
+            b: base.b,
+            k: base.k,
+            e,
+        }
+    }
+    /// The base.
+    pub fn base(&self) -> Base {
+        Base {
+            of: self.of.clone(),
+            a: self.a.clone(),
+            b: self.b.clone(),
+            k: self.k.clone(),
+        }
+    }
+}
+
 /// c·Π factor.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Monomial {
     /// The coefficient.
     pub c: Constant,
@@ -126,7 +162,7 @@ pub type Integrand = Vec<Monomial>;
 
 /// An expression of a step's side.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "node", rename_all = "kebab-case")]
+#[serde(tag = "node", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum Node {
     /// A constant.
     Constant {
@@ -205,7 +241,7 @@ pub enum Node {
 
 /// How the value of ∫_lo^hi f is established.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "by", rename_all = "kebab-case")]
+#[serde(tag = "by", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum Proof {
     /// An antiderivative F with F′ = f: the value is F(hi) − F(lo).
     Antiderivative {

@@ -330,6 +330,17 @@ fn canonical(b: &Base, e: &Affine) -> (Value, Base) {
     (scale, Base::new(b.of, &b.a / &l, b.b.signum(), b.k.clone()))
 }
 
+/// c·Π bᵉ with every base [`canonical`] and bases that became equal merged (v·(2v)⁻¹ = ½).
+fn canonical_monomial(c: &Value, p: &Powers) -> (Value, Powers) {
+    let (mut c, mut out) = (c.clone(), Powers::new());
+    for (b, e) in p {
+        let (s, u) = canonical(b, e);
+        c = c.mul(&s);
+        out = merge(out, &Powers::from([(u, e.clone())]));
+    }
+    (c, out)
+}
+
 /// p·q for two power products.
 fn merge(mut p: Powers, q: &Powers) -> Powers {
     for (b, e) in q {
@@ -346,16 +357,10 @@ type Split = (Value, Powers, Powers);
 /// class (e − e₀ an integer) over the whole sum — absent counting as 0 — so that B^(n+1) and
 /// Bⁿ are seen as Bⁿ·B and Bⁿ; a class of natural numbers only is expanded whole.
 fn split(monos: &[(Value, Powers)]) -> Vec<Split> {
-    let mut canon: Vec<(Value, Powers)> = Vec::new();
-    for (c, p) in monos {
-        let (mut c, mut out) = (c.clone(), Powers::new());
-        for (b, e) in p {
-            let (s, u) = canonical(b, e);
-            c = c.mul(&s);
-            out = merge(out, &Powers::from([(u, e.clone())]));
-        }
-        canon.push((c, out));
-    }
+    let canon: Vec<(Value, Powers)> = monos
+        .iter()
+        .map(|(c, p)| canonical_monomial(c, p))
+        .collect();
     let class = |e: &Affine| (e.a.clone(), &e.b - e.b.floor());
     let zero = Affine::constant(Q::zero());
     let bases: std::collections::BTreeSet<Base> =
@@ -544,8 +549,11 @@ impl Integrand {
     /// exponent e > 0 (pushed to `positive` when e depends on n; a constant e ≤ 0 fails).
     pub(super) fn at(&self, p: &Point, positive: &mut Vec<Affine>) -> Result<Value, Failure> {
         let mut acc = Value::rational(Q::zero());
-        'terms: for (c, pw) in &self.0 {
-            let mut v = c.clone();
+        for (c, pw) in &self.0 {
+            // Bases merged first (v and 2v are one base), and every base looked at: a term is 0
+            // only when each base that vanishes here has an exponent > 0.
+            let (mut v, pw) = canonical_monomial(c, pw);
+            let mut vanishes = false;
             for (b, e) in pw.iter().filter(|(_, e)| !e.is_zero()) {
                 let val = match (b.at(p), p, e.natural()) {
                     (Some(z), ..) if z.0.is_zero() && z.1.is_zero() => {
@@ -554,7 +562,8 @@ impl Integrand {
                         } else if !e.b.is_positive() {
                             return Err(format!("0^{} at {p}", e.b));
                         }
-                        continue 'terms;
+                        vanishes = true;
+                        continue;
                     }
                     (Some(z), ..) => surd_pow(&z, e)
                         .ok_or_else(|| format!("({b})^({e}) at {p} is outside the class"))?,
@@ -569,7 +578,9 @@ impl Integrand {
                 };
                 v = v.mul(&val);
             }
-            acc = acc.add(&v);
+            if !vanishes {
+                acc = acc.add(&v);
+            }
         }
         Ok(acc)
     }

@@ -37,6 +37,12 @@ fn poly(c: &[String]) -> Result<Poly> {
 fn constant(c: &format::Constant) -> Result<Value> {
     let mut acc = Value::rational(Q::zero());
     for t in c {
+        if t.pi.unsigned_abs() > 1_000_000 {
+            return fail(
+                "a constant",
+                format!("π^{} is beyond the checker's range", t.pi),
+            );
+        }
         let (basis, k) = Basis::new(t.pi, rational(&t.two[0])?, rational(&t.two[1])?);
         let num = Value::of(ExpPoly::term(basis, poly(&t.num)?.scale(&k)));
         let v = if t.den.is_empty() {
@@ -74,7 +80,7 @@ fn integrand(f: &format::Integrand) -> Result<Integrand> {
         let mut pow = Integrand(vec![(constant(&m.c)?, Default::default())]);
         for x in &m.factors {
             let e = Affine::new(rational(&x.e[0])?, rational(&x.e[1])?);
-            pow = pow.mul(&Integrand::power(base(&x.base)?, e));
+            pow = pow.mul(&Integrand::power(base(&x.base())?, e));
         }
         out.extend(pow.0);
     }

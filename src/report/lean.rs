@@ -127,7 +127,7 @@ fn integrand(f: &Integrand, var: &str) -> String {
             let mut factors: Vec<String> = m
                 .factors
                 .iter()
-                .filter_map(|x| power(&base(&x.base, var), &x.e))
+                .filter_map(|x| power(&base(&x.base(), var), &x.e))
                 .collect();
             let c = constant(&m.c);
             if c != "(1 : ℝ)" || factors.is_empty() {

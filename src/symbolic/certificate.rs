@@ -59,10 +59,7 @@ fn atom(a: Atom) -> format::Base {
 }
 
 fn factor(base: format::Base, e: &Affine) -> format::Factor {
-    format::Factor {
-        base,
-        e: [num(&e.a), num(&e.b)],
-    }
+    format::Factor::new(base, [num(&e.a), num(&e.b)])
 }
 
 fn integrand(f: &Integrand) -> format::Integrand {
