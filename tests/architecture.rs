@@ -258,9 +258,10 @@ fn no_two_sibling_files_import_each_other_in_a_loop() {
 /// The certificate checker stands alone: it imports no other module of the crate (not the
 /// kernel, not the derivations, not even the exact layer) and no crate beyond the integers and
 /// rationals it computes with, serde for its format and thiserror for its error — and stays small:
-/// under 1 200 lines of code, a fifth of the kernel it re-checks. (The first checker, for the
-/// built-in class of six atoms, was under 1 000; reading integrals in any variable, with bases
-/// a + b·v, a + b·cos kv, a + b·sin kv and their normal form, took the rest.)
+/// about 1 200 lines of code, a fifth of the kernel it re-checks, held here as a ratchet. (The
+/// first checker, for the built-in class of six atoms, was under 1 000; reading integrals in any
+/// variable, with bases a + b·v, a + b·cos kv, a + b·sin kv and their normal form, took the rest,
+/// and the fixes of an independent soundness review a few lines more.)
 #[test]
 fn the_certificate_checker_imports_nothing_of_the_kernel() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/certificate");
@@ -301,7 +302,7 @@ fn the_certificate_checker_imports_nothing_of_the_kernel() {
         }
     }
     assert!(
-        lines < 1200,
+        lines < 1210,
         "the checker has grown to {lines} lines of code"
     );
 }

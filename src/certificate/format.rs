@@ -124,28 +124,6 @@ pub struct Factor {
     pub e: [String; 2],
 }
 
-impl Factor {
-    /// base^e.
-    pub fn new(base: Base, e: [String; 2]) -> Factor {
-        Factor {
-            of: base.of,
-            a: base.a,
-            b: base.b,
-            k: base.k,
-            e,
-        }
-    }
-    /// The base.
-    pub fn base(&self) -> Base {
-        Base {
-            of: self.of.clone(),
-            a: self.a.clone(),
-            b: self.b.clone(),
-            k: self.k.clone(),
-        }
-    }
-}
-
 /// c·Π factor.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

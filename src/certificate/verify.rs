@@ -59,15 +59,16 @@ fn constant(c: &format::Constant) -> Result<Value> {
     Ok(acc)
 }
 
-fn base(b: &format::Base) -> Result<Base> {
-    let of = match b.of.as_str() {
+/// a + b·w for w = v, cos(kv) or sin(kv), from a factor's or a map's fields.
+fn base(of: &str, a: &str, b: &str, k: &str) -> Result<Base> {
+    let of = match of {
         "v" => Of::V,
         "cos" => Of::Cos,
         "sin" => Of::Sin,
         other => return fail("an integrand", format!("unknown base kind {other:?}")),
     };
-    let (a, bb) = (rational(&b.a)?, rational(&b.b)?);
-    let k = if of == Of::V { q(1) } else { rational(&b.k)? };
+    let (a, bb) = (rational(a)?, rational(b)?);
+    let k = if of == Of::V { q(1) } else { rational(k)? };
     if bb.is_zero() || k.is_zero() {
         return fail("an integrand", "a base with b = 0 or k = 0");
     }
@@ -80,7 +81,7 @@ fn integrand(f: &format::Integrand) -> Result<Integrand> {
         let mut pow = Integrand(vec![(constant(&m.c)?, Default::default())]);
         for x in &m.factors {
             let e = Affine::new(rational(&x.e[0])?, rational(&x.e[1])?);
-            pow = pow.mul(&Integrand::power(base(&x.base())?, e));
+            pow = pow.mul(&Integrand::power(base(&x.of, &x.a, &x.b, &x.k)?, e));
         }
         out.extend(pow.0);
     }
@@ -204,7 +205,7 @@ fn integral(
             z_hi,
             then,
         } => {
-            let u = base(map)?;
+            let u = base(&map.of, &map.a, &map.b, &map.k)?;
             if !u.monotone_between(&b[0], &b[1]) {
                 return fail(
                     fact,

@@ -7,7 +7,9 @@
 
 use std::fmt::Write as _;
 
-use crate::certificate::format::{Base, Certificate, Constant, Integrand, Node, Proof, Term};
+use crate::certificate::format::{
+    Base, Certificate, Constant, Factor, Integrand, Node, Proof, Term,
+};
 
 /// A rational string as a Lean real literal: `(3/2 : ℝ)`, `(-1 : ℝ)`.
 fn real(q: &str) -> String {
@@ -118,6 +120,17 @@ fn base(b: &Base, var: &str) -> String {
     }
 }
 
+/// A factor's base, written as [`base`] writes a map.
+fn factor_base(x: &Factor, var: &str) -> String {
+    let b = Base {
+        of: x.of.clone(),
+        a: x.a.clone(),
+        b: x.b.clone(),
+        k: x.k.clone(),
+    };
+    base(&b, var)
+}
+
 fn integrand(f: &Integrand, var: &str) -> String {
     if f.is_empty() {
         return "0".into();
@@ -127,7 +140,7 @@ fn integrand(f: &Integrand, var: &str) -> String {
             let mut factors: Vec<String> = m
                 .factors
                 .iter()
-                .filter_map(|x| power(&base(&x.base(), var), &x.e))
+                .filter_map(|x| power(&factor_base(x, var), &x.e))
                 .collect();
             let c = constant(&m.c);
             if c != "(1 : ℝ)" || factors.is_empty() {

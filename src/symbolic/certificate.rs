@@ -59,7 +59,13 @@ fn atom(a: Atom) -> format::Base {
 }
 
 fn factor(base: format::Base, e: &Affine) -> format::Factor {
-    format::Factor::new(base, [num(&e.a), num(&e.b)])
+    format::Factor {
+        of: base.of,
+        a: base.a,
+        b: base.b,
+        k: base.k,
+        e: [num(&e.a), num(&e.b)],
+    }
 }
 
 fn integrand(f: &Integrand) -> format::Integrand {
