@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Mutation check of the rounding decision and the enclosures: each mutant below weakens one line
-# of the source; the test suite must fail on every one. The tree is restored after each mutant
+# Mutation check of the rounding decision, the enclosures and the certificate checker: each
+# mutant below weakens one line
+# of the source; the tests named must fail on every one. The tree is restored after each mutant
 # (and on exit), so the check never leaves a mutated file behind.
 #
 # Usage: scripts/mutation-check.sh        (about a minute per mutant: one incremental build each)
@@ -59,6 +60,30 @@ MUTANTS=(
     '            hi: rounded(prec, v + &err, Round::Up),'
     '            hi: rounded(prec, v.clone(), Round::Up),'
     'digits'
+  'src/certificate/integrand.rs'
+    '            if e.natural().is_none() && !b.positive_between(lo, hi) {'
+    '            if e.natural().is_none() && b.positive_between(lo, hi) && false {'
+    'certificate'
+  'src/certificate/integrand.rs'
+    '            let (mut v, pw) = canonical_monomial(c, pw);'
+    '            let (mut v, pw) = (c.clone(), pw.clone());'
+    'certificate'
+  'src/certificate/integrand.rs'
+    '            *c = c.mul(&two_pow(&q(-1), &h));'
+    '            *c = c.clone();'
+    'certificate'
+  'src/certificate/verify.rs'
+    '            if !u.monotone_between(&b[0], &b[1]) {'
+    '            if !u.monotone_between(&b[0], &b[1]) && false {'
+    'certificate'
+  'src/certificate/verify.rs'
+    '                if claim.lower.as_ref().is_none_or(|l| root > *l) {'
+    '                if claim.lower.as_ref().is_none_or(|l| root > *l) && false {'
+    'certificate'
+  'src/certificate/verify.rs'
+    '    if !lhs.same(&rhs) {'
+    '    if !lhs.same(&rhs) && false {'
+    'certificate'
 )
 
 backup="$(mktemp -d)"

@@ -594,6 +594,27 @@ impl Request {
     }
 }
 
+/// `--n` of `albedo --check-max` and `--prove-max`: a range with real ends, one exponent (a range
+/// of one), or `default` when absent; a list is refused, naming `what`.
+fn real_range(
+    n: Option<ExponentOrRange>,
+    default: (i64, i64),
+    what: &'static str,
+) -> Result<(Rational, Rational), UsageError> {
+    Ok(match n {
+        None => (default.0.into(), default.1.into()),
+        Some(ExponentOrRange::Range(r)) => (r.0.into(), r.1.into()),
+        Some(ExponentOrRange::RealRange(a, b)) => (a.value().clone(), b.value().clone()),
+        Some(ExponentOrRange::One(e)) => (e.value().clone(), e.value().clone()),
+        Some(list @ ExponentOrRange::List(_)) => {
+            return Err(UsageError::RangeNotAllowed {
+                what,
+                range: list.to_string(),
+            });
+        }
+    })
+}
+
 /// `albedo --check-max`: a range A..=B with real ends (default 0..=256) or one exponent,
 /// stepped by `--step` (default 1).
 fn albedo_max(
@@ -602,18 +623,11 @@ fn albedo_max(
     step: Option<Exponent>,
     json: bool,
 ) -> Result<Request, UsageError> {
-    let (a, b): (Rational, Rational) = match n {
-        None => (0.into(), 256.into()),
-        Some(ExponentOrRange::Range(r)) => (r.0.into(), r.1.into()),
-        Some(ExponentOrRange::RealRange(a, b)) => (a.value().clone(), b.value().clone()),
-        Some(ExponentOrRange::One(e)) => (e.value().clone(), e.value().clone()),
-        Some(list @ ExponentOrRange::List(_)) => {
-            return Err(UsageError::RangeNotAllowed {
-                what: "albedo --check-max --n (a range A..=B with --step)",
-                range: list.to_string(),
-            });
-        }
-    };
+    let (a, b) = real_range(
+        n,
+        (0, 256),
+        "albedo --check-max --n (a range A..=B with --step)",
+    )?;
     let step = step.map_or_else(|| Rational::from(1), |s| s.value().clone());
     Ok(Request::AlbedoMax(AlbedoMax {
         lobes: lobe.map_or(Lobe::ALL.to_vec(), |l| vec![l]),
@@ -628,18 +642,7 @@ fn albedo_peak(
     n: Option<ExponentOrRange>,
     json: bool,
 ) -> Result<Request, UsageError> {
-    let (a, b): (Rational, Rational) = match n {
-        None => ((-4).into(), 1024.into()),
-        Some(ExponentOrRange::Range(r)) => (r.0.into(), r.1.into()),
-        Some(ExponentOrRange::RealRange(a, b)) => (a.value().clone(), b.value().clone()),
-        Some(ExponentOrRange::One(e)) => (e.value().clone(), e.value().clone()),
-        Some(list @ ExponentOrRange::List(_)) => {
-            return Err(UsageError::RangeNotAllowed {
-                what: "albedo --prove-max --n (a range A..=B)",
-                range: list.to_string(),
-            });
-        }
-    };
+    let (a, b) = real_range(n, (-4, 1024), "albedo --prove-max --n (a range A..=B)")?;
     if a > b {
         return Err(UsageError::RangeNotAllowed {
             what: "albedo --prove-max --n (A ≤ B)",
