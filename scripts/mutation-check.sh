@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Mutation check of the rounding decision, the enclosures and the certificate checker: each
-# mutant below weakens one line
-# of the source; the tests named must fail on every one. The tree is restored after each mutant
-# (and on exit), so the check never leaves a mutated file behind.
+# mutant below weakens one line of the source; the tests named must fail on every one. The tree
+# is restored after each mutant (and on exit), so the check never leaves a mutated file behind.
 #
 # Usage: scripts/mutation-check.sh        (about a minute per mutant: one incremental build each)
 set -euo pipefail
