@@ -288,11 +288,34 @@ fn phong_brdf_energy_rises_off_the_normal_for_negative_n_below_the_proved_angle(
     }
 }
 
+/// Theorem 6 of docs/math.md: for `blinn-phong-brdf`, E(α) < E(0) at every n > 0 and α > 0, and
+/// E(α) > E(0) at every n < 0, from the dominance of the mass above each N·H. Checked with both
+/// computations (over the half vector and over V, which share no code past the lobe) from near
+/// normal to near grazing light, at exponents the theorem does not single out.
+#[test]
+fn blinn_phong_brdf_energy_peaks_at_the_normal_exactly_for_positive_n() {
+    // 64 bits: the differences are above 10⁻⁴, and the double integral over V is slow.
+    let p = 64;
+    let zero = Float::with_val(p, 0);
+    // (Above n ≈ 100 the double integral over V does not reach its tolerance at 64 bits.)
+    for n in [-1.5, -0.5, 0.5, 7.0, 37.25] {
+        let nf = Float::with_val(p, n);
+        let e0 = both(Lobe::BlinnPhongBrdf, &nf, &zero).unwrap();
+        for deg in [3.0, 30.0, 60.0, 85.0] {
+            let e = both(Lobe::BlinnPhongBrdf, &nf, &radians(deg, p)).unwrap();
+            if n > 0.0 {
+                assert!(e.hi() < e0.lo(), "n = {n}, {deg}°: {e:?} ≥ E(0) = {e0:?}");
+            } else {
+                assert!(e.lo() > e0.hi(), "n = {n}, {deg}°: {e:?} ≤ E(0) = {e0:?}");
+            }
+        }
+    }
+}
+
 /// `albedo --prove-max` splits each lobe's exponents where docs/math.md's theorems change, and
 /// backs each with what it computed: phong-brdf is refuted on (−2, −1] and (−1, 0) — the second
 /// with a counterexample enclosed above 1 by both computations — and proved on [0, B], where
-/// the enclosures never rise; Blinn–Phong is refuted below 0 and proved from 0; its BRDF lobe
-/// stays open.
+/// the enclosures never rise; both Blinn–Phong lobes are refuted below 0 and proved from 0.
 #[test]
 fn prove_max_states_each_range_with_its_evidence() {
     use brdfnorm::albedo::peak::{Evidence, Route, Status, findings};
@@ -400,9 +423,17 @@ fn prove_max_states_each_range_with_its_evidence() {
         other => panic!("{other:?}"),
     };
     assert!(ends(&f[0].evidence).0 > 1.0 && ends(&f[1].evidence).1 < 1.0);
-    // The BRDF lobe stays open.
+    // The BRDF lobe: refuted below 0, proved from 0 (Theorem 6), the estimates on the same sides.
     let f = findings(Lobe::BlinnPhongBrdf, &r(-1), &r(4), &|| ()).unwrap();
-    assert!(f.iter().all(|x| x.status == Status::Open));
+    let s: Vec<(Status, Route)> = f.iter().map(|x| (x.status, x.route)).collect();
+    assert_eq!(
+        s,
+        [
+            (Status::Refuted, Route::Dominance),
+            (Status::Proved, Route::Dominance)
+        ]
+    );
+    assert!(ends(&f[0].evidence).0 > 1.0 && ends(&f[1].evidence).1 < 1.0);
     // The command: exit 0 when all is proved, 1 when something is not, 2 for a bad range.
     let run = |args: &[&str]| {
         std::process::Command::new(env!("CARGO_BIN_EXE_brdfnorm"))

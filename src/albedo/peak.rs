@@ -14,8 +14,10 @@
 //!   crossing in u = N·H: E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du with D ≥ 0 below u₀ = 1/√2 and
 //!   ≤ 0 above; the evidence is an estimate (both computations, whose quadrature bounds are
 //!   estimates) of E(30°)/E(0) in the middle of the range;
-//! - `blinn-phong-brdf`: open. For n < 0 the evidence is such an estimate, above 1; for n ≥ 0
-//!   only `--check-max`'s scan.
+//! - `blinn-phong-brdf`: proved for n ≥ 0 (flat at n = 0) and refuted for n < 0, by dominance:
+//!   the mass M_α(t) of N·V dω above N·H = t is at most M₀(t) for every t (the bathtub principle
+//!   with Theorem 5's bound), and E(α) − E(0) = n∫ s^(n−1)(M_α − M₀) ds; the evidence is the same
+//!   estimate as for `blinn-phong`.
 //!
 //! Where E(0) itself is infinite (`phong` at n ≤ −1, `phong-brdf` at n ≤ −2) there is nothing to
 //! normalize, and the range is reported as such.
@@ -44,8 +46,6 @@ pub enum Status {
     Proved,
     /// The assumption fails at every n of the range, proved.
     Refuted,
-    /// Not settled.
-    Open,
     /// E(0) = ∞: the lobe cannot be normalized at all.
     Undefined,
 }
@@ -64,6 +64,9 @@ pub enum Route {
     Divergence,
     /// E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du over u = N·H, D changing sign once at u₀ (Theorem 5).
     SingleCrossing,
+    /// The mass of N·V dω above each N·H = t is largest at α = 0, by the bathtub principle; E is
+    /// its integral against n·t^(n−1) (Theorem 6).
+    Dominance,
     /// No proof known.
     None,
 }
@@ -120,8 +123,6 @@ pub enum Evidence {
     },
     /// Nothing to compute: the argument is exact (an inclusion of domains, or E(0) = ∞).
     Exact,
-    /// Nothing computed: `albedo --check-max` scans a range of n for violations.
-    Scan,
 }
 
 /// One range of exponents and what is known there.
@@ -187,8 +188,8 @@ fn pieces(lobe: Lobe) -> Vec<(Piece, Status, Route)> {
             ),
         ],
         Lobe::BlinnPhongBrdf => vec![
-            ((None, false, r(0), true), Status::Open, Route::None),
-            ((r(0), false, None, false), Status::Open, Route::None),
+            ((None, false, r(0), true), Status::Refuted, Route::Dominance),
+            ((r(0), false, None, false), Status::Proved, Route::Dominance),
         ],
     }
 }
@@ -384,11 +385,9 @@ pub fn findings(
                 }
             }
             (_, Route::Divergence) => Evidence::Infinite,
-            (Status::Open, _) if hi < 0 || (hi == 0 && hi_open) => {
+            (_, Route::SingleCrossing | Route::Dominance) => {
                 ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?
             }
-            (_, Route::SingleCrossing) => ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?,
-            (Status::Open, _) => Evidence::Scan,
             _ => Evidence::Exact,
         };
         out.push(Finding {

@@ -488,7 +488,8 @@ fn albedo_pages() -> Result<Vec<Page>> {
         super::studies::maximum_text(&verdicts)
     );
     // What is proved of it (`albedo --prove-max`), and the curves of the exponents where it
-    // fails: phong-brdf for −1 < n < 0 (Theorem 3), blinn-phong for n < 0 (Theorem 5).
+    // fails: phong-brdf for −1 < n < 0 (Theorem 3), blinn-phong for n < 0 (Theorem 5), and
+    // blinn-phong-brdf for n < 0 (Theorem 6).
     let mut findings = Vec::new();
     for lobe in Lobe::ALL {
         findings.extend(crate::albedo::peak::findings(
@@ -504,12 +505,13 @@ fn albedo_pages() -> Result<Vec<Page>> {
          (`brdfnorm albedo --prove-max`; the theorems and their proofs are in docs/math.md, \
          § Where does the energy peak?):\n\n```text\n{}```\n\nWhere the assumption fails the \
          normalized lobe reflects more than it receives. Below, the albedo F(n)·E(α) of the \
-         normalized lobe rises above 1 for n < 0. The Blinn–Phong BRDF lobe is still open.\n",
+         normalized lobe rises above 1 for n < 0.\n",
         super::studies::peak_text(&findings)
     );
     for (lobe, ns) in [
         (Lobe::PhongBrdf, [-0.75, -0.5, -0.25, 0.0, 1.0]),
         (Lobe::BlinnPhong, [-1.0, -0.5, 0.0, 0.5, 2.0]),
+        (Lobe::BlinnPhongBrdf, [-1.0, -0.5, 0.0, 0.5, 2.0]),
     ] {
         let curves = crate::albedo::curves(lobe, &ns, 1.0)?;
         let name = format!("albedo/peak-{lobe}.svg");

@@ -534,7 +534,7 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
     use crate::albedo::peak::{Evidence, Route, Status};
     let mut s = String::from(
         "Where does the energy peak? Is E(α) ≤ E(0) for every light angle α ∈ [0°, 90°)?\n\
-         Theorems 1–5 of docs/math.md, § Where does the energy peak?; enclosures at 128 bits.\n\n",
+         Theorems 1–6 of docs/math.md, § Where does the energy peak?; enclosures at 128 bits.\n\n",
     );
     for f in findings {
         let range = format!(
@@ -553,6 +553,10 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
                 "proved",
                 "E(α) < E(0) for n > 0, α > 0 (equal at n = 0): E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du over u = N·H, D ≥ 0 below u₀ = 1/√2, ≤ 0 above (Theorem 5)",
             ),
+            (Status::Proved, Route::Dominance) => (
+                "proved",
+                "E(α) < E(0) for n > 0, α > 0 (equal at n = 0): the mass of N·V dω above each N·H = t is largest at α = 0, by the bathtub principle (Theorem 6)",
+            ),
             (Status::Proved, _) => (
                 "proved",
                 "E does not increase with α: two-point rearrangement of tⁿ₊ and t₊ (Theorem 2, Baernstein–Taylor 1976)",
@@ -560,6 +564,10 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
             (Status::Refuted, Route::SingleCrossing) => (
                 "refuted",
                 "E(α) > E(0) for every α > 0: the single crossing of Theorem 5 with uⁿ − u₀ⁿ of the other sign",
+            ),
+            (Status::Refuted, Route::Dominance) => (
+                "refuted",
+                "E(α) > E(0) for every α > 0: the dominance of Theorem 6 against the decreasing uⁿ",
             ),
             (Status::Refuted, Route::Divergence) => (
                 "refuted",
@@ -570,7 +578,6 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
                 "E(α) > E(0) for 0 < α < α*(n): normalizing at L = N creates energy (Theorem 3)",
             ),
             (Status::Undefined, _) => ("undefined", "E(0) = ∞: nothing to normalize"),
-            (Status::Open, _) => ("open", "no proof known"),
         };
         s.push_str(&format!(
             "{:<18} {:<24} {:<10} {claim}\n",
@@ -638,9 +645,6 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
                 "the arc R·V = 0 rises above the horizon, where the lobe is not integrable".into()
             }
             Evidence::Exact => String::new(),
-            Evidence::Scan => {
-                "evidence only: `brdfnorm albedo --check-max` scans for violations".into()
-            }
         };
         if !detail.is_empty() {
             s.push_str(&format!("{:<18} {detail}\n", ""));
