@@ -35,6 +35,14 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// A file that is not a certificate of `albedo --prove-max`.
+    #[error("{}: not a peak-box certificate: {reason}", .path.display())]
+    NotABoxCertificate {
+        /// The path.
+        path: PathBuf,
+        /// What the JSON reader said.
+        reason: String,
+    },
     /// A derivation document that cannot be parsed.
     #[error("{path}:{}:{}: {}", .source.line, .source.column, .source.message)]
     Document {
@@ -60,7 +68,10 @@ impl Error {
             Error::Study(e) => e.is_bad_input(),
             Error::Report(e) => e.is_bad_input(),
             Error::BuiltinDerivation(_) => false,
-            Error::Domain(_) | Error::Read { .. } | Error::Document { .. } => true,
+            Error::Domain(_)
+            | Error::Read { .. }
+            | Error::NotABoxCertificate { .. }
+            | Error::Document { .. } => true,
         }
     }
 

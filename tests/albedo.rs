@@ -454,9 +454,12 @@ fn prove_max_states_each_range_with_its_evidence() {
     ]);
     assert_eq!(o.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(v[0]["status"], "refuted");
-    assert_eq!(v[0]["evidence"]["kind"], "ratio");
-    assert_eq!(v[1]["status"], "proved");
+    let f = &v["findings"];
+    assert_eq!(f[0]["status"], "refuted");
+    assert_eq!(f[0]["evidence"]["kind"], "ratio");
+    assert_eq!(f[1]["status"], "proved");
+    // The interval route ran on [0, 2] and proved it.
+    assert_eq!(v["interval_route"][0]["verdict"], "proved");
     let o = run(&["albedo", "--prove-max", "--n", "5..=1"]);
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);

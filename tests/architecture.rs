@@ -306,3 +306,25 @@ fn the_certificate_checker_imports_nothing_of_the_kernel() {
         "the checker has grown to {lines} lines of code"
     );
 }
+
+/// The checker of the interval route's certificates re-encloses every box itself: it may use the
+/// interval type and the lobe names, never the prover (`branch_and_bound`) nor the albedo
+/// routes whose numbers the tests compare it with.
+#[test]
+fn the_box_checker_does_not_use_the_prover() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/albedo/box_check.rs");
+    let text = code(&std::fs::read_to_string(&path).unwrap());
+    for forbidden in ["branch_and_bound", "super::", "albedo::", "crate::albedo"] {
+        assert!(
+            !text.contains(forbidden),
+            "box_check.rs mentions {forbidden}"
+        );
+    }
+    let crate_paths = after(&text, "crate::");
+    for p in &crate_paths {
+        assert!(
+            p.starts_with("lobe") || p.starts_with("numeric"),
+            "box_check.rs imports crate::{p}"
+        );
+    }
+}

@@ -20,6 +20,8 @@
 //! [`compensation`] tabulates 1/E(α) for renderers.
 
 pub mod blinn;
+pub mod box_check;
+pub mod branch_and_bound;
 pub mod compensation;
 mod error;
 mod incomplete_beta;

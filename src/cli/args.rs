@@ -473,16 +473,16 @@ that is not a certificate (the others are still checked).")]
     /// digits (two independent computations agreeing), a chart, or the check that the maximum
     /// is at α = 0.
     #[command(
-        after_help = "Examples:\n  brdfnorm albedo blinn-phong-brdf --n 16\n  brdfnorm albedo phong --n 10 --angles 0,45,80 --digits 30 --json\n  brdfnorm albedo blinn-phong --n 64 --out albedo-out\n  brdfnorm albedo --check-max --n 0..=256\n  brdfnorm albedo blinn-phong-brdf --table --n 1..=256 --angles 64 --format exr --out comp.exr\n  brdfnorm albedo phong --table --n 1,4,16 --angles 32 --ratio --format glsl"
+        after_help = "Examples:\n  brdfnorm albedo blinn-phong-brdf --n 16\n  brdfnorm albedo phong --n 10 --angles 0,45,80 --digits 30 --json\n  brdfnorm albedo blinn-phong --n 64 --out albedo-out\n  brdfnorm albedo --check-max --n 0..=256\n  brdfnorm albedo --prove-max --n 0..=1024 --certificate peak.json\n  brdfnorm albedo --check-certificate peak.json\n  brdfnorm albedo blinn-phong-brdf --table --n 1..=256 --angles 64 --format exr --out comp.exr\n  brdfnorm albedo phong --table --n 1,4,16 --angles 32 --ratio --format glsl"
     )]
     Albedo {
         /// The lobe (all four with --check-max or --prove-max when omitted).
-        #[arg(value_enum, required_unless_present_any = ["check_max", "prove_max"])]
+        #[arg(value_enum, required_unless_present_any = ["check_max", "prove_max", "check_certificate"])]
         lobe: Option<LobeArg>,
         /// The exponent (a number); with --check-max a range A..=B, ends real (default 0..=256);
         /// with --prove-max a range A..=B (default -4..=1024); with --table a list N1,N2,… or an
         /// integer range A..=B.
-        #[arg(long, allow_hyphen_values = true, required_unless_present_any = ["check_max", "prove_max"], value_parser = exponent_or_range)]
+        #[arg(long, allow_hyphen_values = true, required_unless_present_any = ["check_max", "prove_max", "check_certificate"], value_parser = exponent_or_range)]
         n: Option<ExponentOrRange>,
         /// Light angles in degrees, comma-separated, each in [0, 90); with --table, the number K
         /// of samples per row (uniform in cos α, at the texel centres (j + ½)/K).
@@ -494,7 +494,8 @@ that is not a certificate (the others are still checked).")]
         #[command(flatten)]
         json: Json,
         /// Write DIR/albedo-<lobe>.svg: F(n)·E(α) for n ∈ {1, 4, 16, 64, 256} and the given n;
-        /// with --table, the file to write the table to (required for exr; default: stdout).
+        /// with --table, the file to write the table to (required for exr; default: stdout);
+        /// with --prove-max, DIR/peak-margin-<lobe>.svg, the certified margin over (n, α).
         #[arg(long, conflicts_with = "check_max")]
         out: Option<PathBuf>,
         /// Write an energy-compensation table: 1/E(α) (or E(α)/E(0) with --ratio) per exponent
@@ -513,8 +514,20 @@ that is not a certificate (the others are still checked).")]
         /// What is proved of E(α) ≤ E(0) for all α, range by range of n: the theorem, its route,
         /// and the evidence computed on enclosures (certified counterexamples where it fails).
         /// Exit status 0 when every range is proved, 1 when one is refuted, open or undefined.
-        #[arg(long, conflicts_with_all = ["check_max", "table", "cross_check", "angles", "out", "step"])]
+        #[arg(long, conflicts_with_all = ["check_max", "table", "cross_check", "angles", "step"])]
         prove_max: bool,
+        /// With --prove-max: the smallest light angle of the interval route, degrees (default
+        /// 5; the strip below it rests on the theorems alone).
+        #[arg(long, requires = "prove_max")]
+        from_deg: Option<String>,
+        /// With --prove-max: write the interval route's boxes and enclosures to FILE (JSON, one
+        /// certificate per lobe) for `albedo --check-certificate`.
+        #[arg(long, requires = "prove_max")]
+        certificate: Option<PathBuf>,
+        /// Re-verify a certificate written by `--prove-max --certificate` with the checker's own
+        /// enclosures. Exit status 0 when every box holds, 1 when one fails.
+        #[arg(long, conflicts_with_all = ["check_max", "prove_max", "table", "cross_check", "angles", "out", "step", "n"])]
+        check_certificate: Option<PathBuf>,
         /// With --check-max: the step through the range (any positive real, default 1), e.g.
         /// `--n 0.5..=300 --step 0.25`.
         #[arg(long, requires = "check_max", value_parser = exponent)]

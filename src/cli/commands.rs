@@ -24,6 +24,7 @@ pub fn run(request: Request) -> Result<u8> {
         Request::Bench(r) => bench(r),
         Request::AlbedoMax(r) => albedo_max(r),
         Request::AlbedoPeak(r) => albedo_peak(r),
+        Request::AlbedoCheck(r) => albedo_check(r),
         Request::AlbedoTable(r) => albedo_table(r),
         Request::Albedo(r) => albedo(r),
         Request::Doc(r) => doc(r),
@@ -231,16 +232,75 @@ fn albedo_peak(r: req::AlbedoPeak) -> Result<u8> {
         )?);
     }
     progress.finish_and_clear();
+    // The interval route on the part of the range at n ≥ 0.
+    let mut runs = Vec::new();
+    let lo = r.range.0.clone().max(rug::Rational::from(0));
+    if r.range.1 >= 0 {
+        for &lobe in &r.lobes {
+            let bar = bar(1000, &format!("boxes, {lobe}"), r.json);
+            let start = std::time::Instant::now();
+            let outcome =
+                albedo::branch_and_bound::prove(lobe, &lo, &r.range.1, &r.from_deg, &|f| {
+                    bar.set_position((f * 1000.0) as u64);
+                });
+            bar.finish_and_clear();
+            runs.push(studies::BoxRun {
+                lobe,
+                seconds: start.elapsed().as_secs_f64(),
+                outcome,
+            });
+        }
+    }
+    if let Some(path) = &r.certificate {
+        let certs: Vec<_> = runs.iter().map(|x| &x.outcome.certificate).collect();
+        report::files::write_file(path, report::json_pretty(&certs).as_bytes())?;
+    }
+    if let Some(dir) = &r.out {
+        report::files::prepare_dir(dir)?;
+        for run in &runs {
+            let svg =
+                report::chart::peak_margin(run.lobe, &run.outcome).map_err(report::Error::from)?;
+            report::files::write_atomic(
+                dir,
+                &format!("peak-margin-{}.svg", run.lobe),
+                svg.as_bytes(),
+            )?;
+        }
+    }
     print_out(&if r.json {
-        report::json_pretty(&findings)
+        studies::peak_json(&findings, &runs)
     } else {
-        studies::peak_text(&findings)
+        studies::peak_text(&findings) + &studies::peak_boxes_text(&runs, &r.from_deg)
     })?;
-    Ok(u8::from(
-        !findings
+    let proved = findings
+        .iter()
+        .all(|f| f.status == albedo::peak::Status::Proved)
+        && runs
             .iter()
-            .all(|f| f.status == albedo::peak::Status::Proved),
-    ))
+            .all(|x| x.outcome.verdict == albedo::branch_and_bound::Verdict::Proved);
+    Ok(u8::from(!proved))
+}
+
+fn albedo_check(r: req::AlbedoCheck) -> Result<u8> {
+    use albedo::box_check::{Certificate, check};
+    let bytes = std::fs::read(&r.path).map_err(|source| Error::Read {
+        path: r.path.clone(),
+        source,
+    })?;
+    let certs: Vec<Certificate> =
+        serde_json::from_slice(&bytes).map_err(|e| Error::NotABoxCertificate {
+            path: r.path.clone(),
+            reason: e.to_string(),
+        })?;
+    let progress = spinner("checking boxes".into(), r.json);
+    let results: Vec<_> = certs.iter().map(check).collect();
+    progress.finish_and_clear();
+    print_out(&if r.json {
+        studies::box_check_json(&results)
+    } else {
+        studies::box_check_text(&results)
+    })?;
+    Ok(u8::from(results.iter().any(std::result::Result::is_err)))
 }
 
 fn albedo_table(r: req::AlbedoTable) -> Result<u8> {

@@ -171,7 +171,21 @@ pub struct AlbedoPeak {
     pub lobes: Vec<Lobe>,
     /// The range of n, ends included.
     pub range: (Rational, Rational),
+    /// The interval route's smallest angle, degrees.
+    pub from_deg: Rational,
+    /// Where to write the certificates, checked writable before any work.
+    pub certificate: Option<PathBuf>,
+    /// Where to write the margin charts.
+    pub out: Option<PathBuf>,
     /// One JSON document, no progress.
+    pub json: bool,
+}
+
+/// `albedo --check-certificate`.
+pub struct AlbedoCheck {
+    /// The certificate file.
+    pub path: PathBuf,
+    /// One JSON document.
     pub json: bool,
 }
 
@@ -307,6 +321,8 @@ pub enum Request {
     AlbedoMax(AlbedoMax),
     /// `albedo --prove-max`.
     AlbedoPeak(AlbedoPeak),
+    /// `albedo --check-certificate`.
+    AlbedoCheck(AlbedoCheck),
     /// `albedo --table`.
     AlbedoTable(AlbedoTable),
     /// `albedo LOBE --n N`.
@@ -451,6 +467,9 @@ impl Request {
                 out,
                 check_max,
                 prove_max,
+                from_deg,
+                certificate,
+                check_certificate,
                 step,
                 cross_check,
                 table,
@@ -462,7 +481,10 @@ impl Request {
                     return albedo_max(lobe.map(Lobe::from), n, step, json);
                 }
                 if prove_max {
-                    return albedo_peak(lobe.map(Lobe::from), n, json);
+                    return albedo_peak(lobe.map(Lobe::from), n, from_deg, certificate, out, json);
+                }
+                if let Some(path) = check_certificate {
+                    return Ok(Request::AlbedoCheck(AlbedoCheck { path, json }));
                 }
                 let (Some(lobe), Some(n)) = (lobe, n) else {
                     return Err(UsageError::Missing(
@@ -640,18 +662,45 @@ fn albedo_max(
 fn albedo_peak(
     lobe: Option<Lobe>,
     n: Option<ExponentOrRange>,
+    from_deg: Option<String>,
+    certificate: Option<PathBuf>,
+    out: Option<PathBuf>,
     json: bool,
 ) -> Result<Request, UsageError> {
     let (a, b) = real_range(n, (-4, 1024), "albedo --prove-max --n (a range A..=B)")?;
-    if a > b {
+    if a > b || b > 4096 {
         return Err(UsageError::RangeNotAllowed {
-            what: "albedo --prove-max --n (A ≤ B)",
+            what: "albedo --prove-max --n (A ≤ B ≤ 4096)",
             range: format!("{a}..={b}"),
         });
+    }
+    let from_deg = match from_deg {
+        None => Rational::from(5),
+        Some(d) => match d.parse::<Exponent>() {
+            Ok(e) => e.value().clone(),
+            Err(_) => {
+                return Err(UsageError::RangeNotAllowed {
+                    what: "albedo --prove-max --from-deg (an angle in degrees)",
+                    range: d,
+                });
+            }
+        },
+    };
+    if from_deg <= 0 || from_deg >= 90 {
+        return Err(UsageError::RangeNotAllowed {
+            what: "albedo --prove-max --from-deg (an angle strictly between 0 and 90)",
+            range: from_deg.to_string(),
+        });
+    }
+    if let Some(p) = &certificate {
+        report::files::check_output_path(p)?;
     }
     Ok(Request::AlbedoPeak(AlbedoPeak {
         lobes: lobe.map_or(Lobe::ALL.to_vec(), |l| vec![l]),
         range: (a, b),
+        from_deg,
+        certificate,
+        out,
         json,
     }))
 }

@@ -549,6 +549,75 @@ impl Interval {
         (sin, cos)
     }
 
+    /// The enclosure cut to [a, b] (a ≤ b): for a quantity known on other grounds to lie there,
+    /// such as a cosine computed as a quotient that rounding or a wide divisor pushed past ±1.
+    /// An enclosure that misses [a, b] entirely is cut to its nearer end.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Interval;
+    /// use rug::Float;
+    /// let wide = Interval::from_ends(Float::with_val(64, -3), Float::with_val(64, 0.5));
+    /// let c = wide.clamp(-1, 1);
+    /// assert_eq!((c.lo().to_f64(), c.hi().to_f64()), (-1.0, 0.5));
+    /// assert!(Interval::entire(64).clamp(0, 1).is_bounded());
+    /// ```
+    pub fn clamp(&self, a: i32, b: i32) -> Interval {
+        let p = self.prec();
+        let (fa, fb) = (Float::with_val(p, a), Float::with_val(p, b));
+        let lo = if self.lo.is_nan() || self.lo < fa {
+            fa.clone()
+        } else {
+            self.lo.clone().min(&fb)
+        };
+        let hi = if self.hi.is_nan() || self.hi > fb {
+            fb
+        } else {
+            self.hi.clone().max(&fa)
+        };
+        Interval { lo, hi }
+    }
+
+    /// arccos x for x in [−1, 1], where it decreases (the whole line if the interval leaves it).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Interval;
+    /// use rug::Float;
+    /// let half = Interval::point(Float::with_val(64, 0.5)).acos();
+    /// // arccos ½ = π/3.
+    /// assert!(half.contains(&(Float::with_val(300, rug::float::Constant::Pi) / 3u32)));
+    /// ```
+    pub fn acos(&self) -> Interval {
+        let p = self.prec();
+        if !self.is_bounded() || self.lo < -1 || self.hi > 1 {
+            return Self::entire(p);
+        }
+        Interval {
+            lo: rounded(p, self.hi.acos_ref(), Round::Down),
+            hi: rounded(p, self.lo.acos_ref(), Round::Up),
+        }
+    }
+
+    /// The smallest interval holding both.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Interval;
+    /// use rug::Float;
+    /// let h = Interval::point(Float::with_val(64, 2)).hull(&Interval::point(Float::with_val(64, -1)));
+    /// assert_eq!((h.lo().to_f64(), h.hi().to_f64()), (-1.0, 2.0));
+    /// ```
+    pub fn hull(&self, o: &Interval) -> Interval {
+        if !self.is_bounded() || !o.is_bounded() {
+            return Self::entire(self.prec_with(o));
+        }
+        let p = self.prec_with(o);
+        let lo = if self.lo <= o.lo { &self.lo } else { &o.lo };
+        let hi = if self.hi >= o.hi { &self.hi } else { &o.hi };
+        Interval {
+            lo: rounded(p, lo, Round::Down),
+            hi: rounded(p, hi, Round::Up),
+        }
+    }
+
     /// The same enclosure at `prec` bits, rounded outward.
     ///
     /// ```

@@ -740,6 +740,120 @@ where
     side_key(&key, &entries, s(50))
 }
 
+/// The interval route's certified margin over (n, α): each proved box drawn in its place, its
+/// colour the log₁₀ of its lower bound of (E(0) − E(α))/E(0) (SVG). The n axis is log(1 + n).
+pub fn peak_margin(
+    lobe: crate::lobe::Lobe,
+    outcome: &crate::albedo::branch_and_bound::Outcome,
+) -> Chart {
+    ensure_font();
+    let boxes = &outcome.margins;
+    let finite = |b: &&crate::albedo::branch_and_bound::BoxMargin| b.log10_margin.is_finite();
+    let lo = boxes
+        .iter()
+        .filter(finite)
+        .map(|b| b.log10_margin)
+        .fold(f64::INFINITY, f64::min);
+    let hi = boxes
+        .iter()
+        .filter(finite)
+        .map(|b| b.log10_margin)
+        .fold(f64::NEG_INFINITY, f64::max);
+    // The floor keeps a Phong lobe's 10⁻¹⁰⁰⁰ from flattening the rest of the scale.
+    let lo = lo.max(hi - 12.0).floor();
+    let hi = hi.ceil().max(lo + 1.0);
+    let n_max = boxes.iter().map(|b| b.n.1).fold(1.0, f64::max);
+    let colour = |v: f64| {
+        let t = ((v.max(lo) - lo) / (hi - lo)).clamp(0.0, 1.0);
+        // Dark blue (thin margin) through teal to yellow (wide).
+        let stops = [
+            (68.0, 1.0, 84.0),
+            (33.0, 145.0, 140.0),
+            (253.0, 231.0, 37.0),
+        ];
+        let (i, f) = if t < 0.5 {
+            (0, t * 2.0)
+        } else {
+            (1, t * 2.0 - 1.0)
+        };
+        let mix = |a: f64, b: f64| (a + (b - a) * f).round() as u8;
+        RGBColor(
+            mix(stops[i].0, stops[i + 1].0),
+            mix(stops[i].1, stops[i + 1].1),
+            mix(stops[i].2, stops[i + 1].2),
+        )
+    };
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (s(ALBEDO_SIZE.0), s(ALBEDO_SIZE.1)))
+            .into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let root = root
+            .titled(
+                &format!("{lobe}: certified margin (E(0) − E(α))/E(0) of each box"),
+                ("sans-serif", s(20)),
+            )
+            .map_err(err)?;
+        let width = root.dim_in_pixel().0;
+        let (plot, key) = root.split_horizontally(width - s(ALBEDO_KEY_WIDTH));
+        let x = |n: f64| (1.0 + n).ln();
+        let mut chart = ChartBuilder::on(&plot)
+            .margin(s(12))
+            .x_label_area_size(s(40))
+            .y_label_area_size(s(50))
+            .build_cartesian_2d(0.0..x(n_max), 0.0..90.0)
+            .map_err(err)?;
+        mesh_style(&mut chart.configure_mesh())
+            .x_desc("exponent n (axis log(1 + n))")
+            .y_desc("light angle α (degrees)")
+            .x_label_formatter(&|v| format!("{:.0}", v.exp() - 1.0))
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(boxes.iter().map(|b| {
+                Rectangle::new(
+                    [(x(b.n.0), b.alpha_deg.0), (x(b.n.1), b.alpha_deg.1)],
+                    colour(b.log10_margin).filled(),
+                )
+            }))
+            .map_err(err)?;
+        // One swatch per power of ten (every second one past 12).
+        let decades = (hi - lo) as i32;
+        let stride = if decades > 12 { 2 } else { 1 };
+        let steps = decades / stride;
+        let label_style = ("sans-serif", s(13)).into_font();
+        for i in 0..=steps {
+            let v = hi - f64::from(i * stride);
+            let y = si(60 + 34 * i);
+            key.draw(&Rectangle::new(
+                [(si(10), y), (si(40), y + si(28))],
+                colour(v).filled(),
+            ))
+            .map_err(err)?;
+            key.draw(&Text::new(
+                format!("1e{v:.0}"),
+                (si(48), y + si(8)),
+                label_style.clone(),
+            ))
+            .map_err(err)?;
+        }
+        key.draw(&Text::new(
+            "lower bound of",
+            (si(10), si(20)),
+            label_style.clone(),
+        ))
+        .map_err(err)?;
+        key.draw(&Text::new(
+            "the margin (per n below 2)",
+            (si(10), si(38)),
+            label_style,
+        ))
+        .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(descale(&svg))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

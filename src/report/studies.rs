@@ -528,6 +528,114 @@ pub fn errors_at_text(lobe: Lobe, rows: &[crate::study::approximations::ErrorAt]
     s
 }
 
+/// One lobe's run of the interval route, timed by the caller.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct BoxRun {
+    /// The lobe.
+    pub lobe: crate::lobe::Lobe,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// What the search found.
+    #[serde(flatten)]
+    pub outcome: crate::albedo::branch_and_bound::Outcome,
+}
+
+/// `albedo --prove-max`, the interval route: per lobe its verdict, boxes, smallest certified
+/// margin and time.
+pub fn peak_boxes_text(runs: &[BoxRun], from_deg: &rug::Rational) -> String {
+    use crate::albedo::branch_and_bound::Verdict;
+    let Some(first) = runs.first() else {
+        return String::new();
+    };
+    let n = &first.outcome.certificate.n;
+    let mut s = format!(
+        "\nThe interval route (docs/math.md, § The interval route): E(0) − E(α) enclosed on boxes\n\
+         of n × α, n ∈ [{}, {}], α ∈ [{from_deg}°, 90°], the integrand's enclosure n-free per cell.\n\n",
+        n[0], n[1]
+    );
+    for r in runs {
+        let o = &r.outcome;
+        let verdict = match o.verdict {
+            Verdict::Proved => "proved",
+            Verdict::Refuted => "refuted",
+            Verdict::Undecided => "undecided",
+        };
+        s.push_str(&format!(
+            "{:<18} {verdict:<10} {} boxes in {} strips, {:.1} s\n",
+            r.lobe.name(),
+            o.boxes,
+            o.strips,
+            r.seconds
+        ));
+        if let Some(m) = &o.min_margin {
+            s.push_str(&format!(
+                "{:<18} smallest certified margin (E(0) − E(α))/E(0) ≥ {m}\n",
+                ""
+            ));
+        }
+        if let Some(m) = &o.min_margin_per_n {
+            s.push_str(&format!(
+                "{:<18} near n = 0, where the lobe is flat: (E(0) − E(α))/(n·E(0)) ≥ {m}\n",
+                ""
+            ));
+        }
+        if let Some(w) = &o.witness {
+            s.push_str(&format!(
+                "{:<18} counterexample at n = {}, α = {}°: (E(0) − E(α))/E(0) ∈ [{}, {}]\n",
+                "", w.n, w.alpha_deg, w.margin[0], w.margin[1]
+            ));
+        }
+        for u in o.undecided.iter().take(3) {
+            s.push_str(&format!(
+                "{:<18} undecided: α ∈ [{}°, {}°], n ∈ [{}, {}]\n",
+                "", u[0], u[1], u[2], u[3]
+            ));
+        }
+    }
+    s
+}
+
+/// `albedo --prove-max --json`: the findings and the interval route's runs.
+pub fn peak_json(findings: &[crate::albedo::peak::Finding], runs: &[BoxRun]) -> String {
+    super::json_pretty(&serde_json::json!({
+        "findings": findings,
+        "interval_route": runs,
+    }))
+}
+
+/// `albedo --check-certificate`: one line per certificate.
+pub fn box_check_text(
+    results: &[Result<crate::albedo::box_check::Checked, crate::albedo::box_check::CheckError>],
+) -> String {
+    let mut s = String::new();
+    for r in results {
+        match r {
+            Ok(c) => s.push_str(&format!(
+                "{:<18} accepted: {} boxes in {} strips, each re-enclosed by the checker\n",
+                c.lobe.name(),
+                c.boxes,
+                c.strips
+            )),
+            Err(e) => s.push_str(&format!("REJECTED           {e}\n")),
+        }
+    }
+    s
+}
+
+/// `albedo --check-certificate --json`.
+pub fn box_check_json(
+    results: &[Result<crate::albedo::box_check::Checked, crate::albedo::box_check::CheckError>],
+) -> String {
+    let rows: Vec<serde_json::Value> = results
+        .iter()
+        .map(|r| match r {
+            Ok(c) => serde_json::json!({"accepted": true, "lobe": c.lobe, "boxes": c.boxes, "strips": c.strips}),
+            Err(e) => serde_json::json!({"accepted": false, "reason": e.to_string()}),
+        })
+        .collect();
+    super::json_pretty(&rows)
+}
+
 /// `albedo --prove-max`: per lobe and range of n, what is known of E(α) ≤ E(0) for every
 /// α ∈ [0°, 90°), how, and what was computed (docs/math.md, § Where does the energy peak?).
 pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
