@@ -524,6 +524,32 @@ fn albedo_pages() -> Result<Vec<Page>> {
             "### {lobe} around n = 0\n\n![{lobe} around n = 0]({name})\n"
         );
     }
+    let _ = writeln!(
+        s,
+        "### The interval route\n\n\
+         `albedo --prove-max` also checks the conclusion by computer, without the theorems' \
+         arguments (docs/math.md, § The interval route). Each lobe's loss E(0) − E(α) is \
+         ∫₀¹ xⁿ d_α(x) dx, with x = R·V (Phong) or N·H (Blinn–Phong), and d_α is free of n. On a \
+         strip of angles, interval arithmetic encloses d_α on cells of x once. Each box of \
+         exponents then takes the weights ∫ xⁿ at its two ends, exactly, and the box is proved \
+         when the lower bound of the loss is positive. The Blinn–Phong lobes are flat at n = 0, \
+         so below n = 2 the boxes bound the loss per unit of n. `--certificate` writes the boxes, \
+         and `--check-certificate` re-verifies each one with its own enclosure of the \
+         integrand.\n\n\
+         Every box of n ∈ [0, 1024] × α ∈ [5°, 90°] is proved for all four lobes. The charts \
+         below are from that run; the command, its output and timing are in \
+         [docs/albedo/](../albedo/README.md).\n\n\
+         What remains open: the route stops at α = 5° (`--from-deg` moves it). Every margin \
+         vanishes like α² as α → 0, so the strip (0°, 5°) rests on the theorems alone. The \
+         Blinn–Phong ratios printed above are estimates, since their quadrature bounds are not \
+         proved; the interval route does not use them.\n"
+    );
+    for lobe in Lobe::ALL {
+        let _ = writeln!(
+            s,
+            "![{lobe}: certified margin over (n, α)](../albedo/peak-margin-{lobe}.svg)\n"
+        );
+    }
     pages.push(Page {
         path: "albedo.md".into(),
         text: s,
