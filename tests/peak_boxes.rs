@@ -92,7 +92,8 @@ fn lobes_whose_energy_rises_off_the_normal_are_refuted_at_a_confirmed_point() {
         assert_eq!(o.verdict, Verdict::Refuted, "{lobe}");
         let w = o.witness.expect("a witness");
         let (n, deg) = (r(&w.n), r(&w.alpha_deg));
-        assert!(a <= n && n <= b && deg >= 5 && deg <= 90, "{w:?}");
+        let in_range = (5.0..=90.0).contains(&deg.to_f64());
+        assert!(a <= n && n <= b && in_range, "{w:?}");
         assert!(w.margin[1].parse::<f64>().unwrap() < 0.0, "{w:?}");
         // The albedo routes (both computations) agree that E(α) > E(0) there.
         let p = 128;

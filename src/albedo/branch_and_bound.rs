@@ -477,6 +477,7 @@ fn witness(lobe: Lobe, n: &Rational, alpha_deg: &Rational, k: u32) -> Option<Wit
 }
 
 /// What one strip of angles gave.
+#[derive(Default)]
 struct Part {
     strips: Vec<Strip>,
     margins: Vec<BoxMargin>,
@@ -485,6 +486,26 @@ struct Part {
     min_plain: Option<Float>,
     min_divided: Option<Float>,
     count: usize,
+}
+
+impl Part {
+    /// This part followed by `next` (the next strip up in α).
+    fn absorb(&mut self, next: Part) {
+        let lower = |slot: &mut Option<Float>, m: Option<Float>| {
+            if let Some(m) = m
+                && slot.as_ref().is_none_or(|x| m < *x)
+            {
+                *slot = Some(m);
+            }
+        };
+        self.strips.extend(next.strips);
+        self.margins.extend(next.margins);
+        self.undecided.extend(next.undecided);
+        self.witness = self.witness.take().or(next.witness);
+        lower(&mut self.min_plain, next.min_plain);
+        lower(&mut self.min_divided, next.min_divided);
+        self.count += next.count;
+    }
 }
 
 /// The search over [a, b] × [lo, hi] (module docs); stops early when `stop` is set (another
@@ -500,12 +521,7 @@ fn search(
 ) -> Part {
     use std::sync::atomic::Ordering;
     let mut todo = vec![(lo.clone(), hi.clone(), CELLS)];
-    let mut strips = Vec::new();
-    let mut margins = Vec::new();
-    let mut undecided = Vec::new();
-    let mut witness_found = None;
-    let (mut min_plain, mut min_divided): (Option<Float>, Option<Float>) = (None, None);
-    let mut count = 0;
+    let mut part = Part::default();
     while let Some((a0, a1, k)) = todo.pop() {
         if stop.load(Ordering::Relaxed) {
             break;
@@ -519,11 +535,11 @@ fn search(
                     let e0 = normal_energy(lobe, &n0, PREC);
                     let m = Float::with_val_round(PREC, d.lo() / e0.hi(), Round::Down).0;
                     let slot = if divided {
-                        &mut min_divided
+                        &mut part.min_divided
                     } else {
-                        &mut min_plain
+                        &mut part.min_plain
                     };
-                    margins.push(BoxMargin {
+                    part.margins.push(BoxMargin {
                         n: (n0.to_f64(), n1.to_f64()),
                         alpha_deg: (a0.to_f64(), a1.to_f64()),
                         log10_margin: Float::with_val(64, m.log10_ref()).to_f64(),
@@ -538,8 +554,8 @@ fn search(
                         d: [digits(d.lo(), Round::Down), digits(d.hi(), Round::Up)],
                     });
                 }
-                count += out.len();
-                strips.push(Strip {
+                part.count += out.len();
+                part.strips.push(Strip {
                     alpha_deg: [a0.to_string(), a1.to_string()],
                     cells: k,
                     boxes: out,
@@ -551,7 +567,7 @@ fn search(
                 let nm = Rational::from(&n0 + &n1) / 2u32;
                 let am = Rational::from(&a0 + &a1) / 2u32;
                 if let Some(w) = witness(lobe, &nm, &am, k) {
-                    witness_found = Some(w);
+                    part.witness = Some(w);
                     stop.store(true, Ordering::Relaxed);
                     break;
                 }
@@ -574,7 +590,7 @@ fn search(
                         todo.push((a0, mid, k));
                     }
                     (None, Some(_)) => todo.push((a0, a1, k * 2)),
-                    (None, None) => undecided.push([
+                    (None, None) => part.undecided.push([
                         a0.to_string(),
                         a1.to_string(),
                         n0.to_string(),
@@ -584,15 +600,7 @@ fn search(
             }
         }
     }
-    Part {
-        strips,
-        margins,
-        undecided,
-        witness: witness_found,
-        min_plain,
-        min_divided,
-        count,
-    }
+    part
 }
 
 /// Prove E(α) < E(0) (≤ at n = 0 where the lobe is flat) for every n ∈ [a, b] and
@@ -644,28 +652,19 @@ pub fn prove(
         .par_iter()
         .map(|w| search(lobe, a, b, &w[0], &w[1], &stop, &tick))
         .collect();
-    let mut strips = Vec::new();
-    let mut margins = Vec::new();
-    let mut undecided = Vec::new();
-    let mut witness_found = None;
-    let (mut min_plain, mut min_divided): (Option<Float>, Option<Float>) = (None, None);
-    let mut count = 0;
-    let lower = |slot: &mut Option<Float>, m: Option<Float>| {
-        if let Some(m) = m
-            && slot.as_ref().is_none_or(|x| m < *x)
-        {
-            *slot = Some(m);
-        }
-    };
+    let mut all = Part::default();
     for part in parts {
-        strips.extend(part.strips);
-        margins.extend(part.margins);
-        undecided.extend(part.undecided);
-        witness_found = witness_found.or(part.witness);
-        lower(&mut min_plain, part.min_plain);
-        lower(&mut min_divided, part.min_divided);
-        count += part.count;
+        all.absorb(part);
     }
+    let Part {
+        strips,
+        margins,
+        undecided,
+        witness: witness_found,
+        min_plain,
+        min_divided,
+        count,
+    } = all;
     let verdict = if witness_found.is_some() {
         Verdict::Refuted
     } else if undecided.is_empty() {
