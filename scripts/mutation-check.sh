@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Mutation check of the rounding decision, the enclosures and the certificate checker: each
-# mutant below weakens one line of the source; the tests named must fail on every one. The tree
-# is restored after each mutant (and on exit), so the check never leaves a mutated file behind.
+# Mutation check of the rounding decision, the enclosures, the certificate checker and the
+# interval route's prover and checker: each mutant below weakens one line of the source; the tests
+# named must fail on every one. The tree is restored after each mutant (and on exit), so the
+# check never leaves a mutated file behind.
 #
-# Usage: scripts/mutation-check.sh        (about a minute per mutant: one incremental build each)
+# Usage: scripts/mutation-check.sh [PATTERN]   (about a minute per mutant: one incremental build
+# each; with PATTERN, only the mutants of files whose path contains it, e.g. `albedo/`)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 . scripts/ensure-m4.sh
@@ -83,6 +85,30 @@ MUTANTS=(
     '    if !lhs.same(&rhs) {'
     '    if !lhs.same(&rhs) && false {'
     'certificate'
+  'src/albedo/box_check.rs'
+    '            if *own.lo() <= 0 {'
+    '            if *own.lo() <= 0 && false {'
+    'peak_boxes'
+  'src/albedo/box_check.rs'
+    '            if lo > *own.hi() || hi < *own.lo() {'
+    '            if lo > *own.hi() && false {'
+    'peak_boxes'
+  'src/albedo/box_check.rs'
+    '        if a0 != at || a1 <= a0 || a1 > 90 {'
+    '        if a1 <= a0 || a1 > 90 {'
+    'peak_boxes'
+  'src/albedo/box_check.rs'
+    '            if n0 != n_at || n1 < n0 || (n1 == n0 && a != b) || n1 > b {'
+    '            if n1 < n0 || (n1 == n0 && a != b) || n1 > b {'
+    'peak_boxes'
+  'src/albedo/box_check.rs'
+    '        let low = if *g.lo() >= 0 { &at1 } else { &at0 };'
+    '        let low = &at1;'
+    'peak_boxes'
+  'src/albedo/branch_and_bound.rs'
+    '            let w = if (*end >= zero) != up {'
+    '            let w = if !up {'
+    'peak_boxes'
 )
 
 backup="$(mktemp -d)"
@@ -95,6 +121,10 @@ survived=0
 count=$((${#MUTANTS[@]} / 4))
 for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   file=${MUTANTS[i]} from=${MUTANTS[i + 1]} to=${MUTANTS[i + 2]} tests=${MUTANTS[i + 3]}
+  if [ -n "${1:-}" ] && [[ "$file" != *"$1"* ]]; then
+    count=$((count - 1))
+    continue
+  fi
   grep -qxF -- "$from" "$file" || { echo "mutation-check: line not found in $file: $from" >&2; exit 2; }
   cp "$file" "$backup/file"
   current="$file"

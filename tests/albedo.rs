@@ -402,8 +402,8 @@ fn prove_max_states_each_range_with_its_evidence() {
         (f[0].status, f[0].route),
         (Status::Proved, Route::Inclusion)
     );
-    // Blinn–Phong: refuted below 0, proved from 0 (Theorem 5); the estimates of E(30°)/E(0) on
-    // either side, from the two quadratures, agree with the theorem.
+    // Blinn–Phong: refuted below 0, proved from 0 (Theorem 5); a certified counterexample below
+    // 0 and the estimate of E(30°)/E(0) above, from the two quadratures, agree with the theorem.
     let f = findings(Lobe::BlinnPhong, &r(-1), &r(4), &|| ()).unwrap();
     let s: Vec<(Status, Route)> = f.iter().map(|x| (x.status, x.route)).collect();
     assert_eq!(
@@ -413,6 +413,11 @@ fn prove_max_states_each_range_with_its_evidence() {
             (Status::Proved, Route::SingleCrossing)
         ]
     );
+    // Refuted: the interval route's counterexample, E(0) − E(α) enclosed below 0.
+    let rises = |e: &Evidence| match e {
+        Evidence::Witness { margin, .. } => margin[1].parse::<f64>().unwrap() < 0.0,
+        other => panic!("{other:?}"),
+    };
     let ends = |e: &Evidence| match e {
         Evidence::Ratio {
             lo,
@@ -422,7 +427,7 @@ fn prove_max_states_each_range_with_its_evidence() {
         } => (lo.parse::<f64>().unwrap(), hi.parse::<f64>().unwrap()),
         other => panic!("{other:?}"),
     };
-    assert!(ends(&f[0].evidence).0 > 1.0 && ends(&f[1].evidence).1 < 1.0);
+    assert!(rises(&f[0].evidence) && ends(&f[1].evidence).1 < 1.0);
     // The BRDF lobe: refuted below 0, proved from 0 (Theorem 6), the estimates on the same sides.
     let f = findings(Lobe::BlinnPhongBrdf, &r(-1), &r(4), &|| ()).unwrap();
     let s: Vec<(Status, Route)> = f.iter().map(|x| (x.status, x.route)).collect();
@@ -433,7 +438,7 @@ fn prove_max_states_each_range_with_its_evidence() {
             (Status::Proved, Route::Dominance)
         ]
     );
-    assert!(ends(&f[0].evidence).0 > 1.0 && ends(&f[1].evidence).1 < 1.0);
+    assert!(rises(&f[0].evidence) && ends(&f[1].evidence).1 < 1.0);
     // The command: exit 0 when all is proved, 1 when something is not, 2 for a bad range.
     let run = |args: &[&str]| {
         std::process::Command::new(env!("CARGO_BIN_EXE_brdfnorm"))

@@ -103,6 +103,25 @@ fn lobes_whose_energy_rises_off_the_normal_are_refuted_at_a_confirmed_point() {
         let e = both(lobe, &nf, &alpha).unwrap();
         let e0 = both(lobe, &nf, &Float::with_val(p, 0)).unwrap();
         assert!(e.lo() > e0.hi(), "{lobe} at {w:?}: {e:?} vs {e0:?}");
+        // And the witness's enclosure of (E(0) − E(α))/E(0) holds their value.
+        let m = e0.sub(&e).div(&e0).mid().to_f64();
+        let (lo, hi): (f64, f64) = (w.margin[0].parse().unwrap(), w.margin[1].parse().unwrap());
+        assert!(lo <= m && m <= hi, "{lobe}: {m} outside {w:?}");
+    }
+    // At n = −2 the closed form of E(0) is 0/0 for the Blinn–Phong lobes; its limit is used.
+    for lobe in [Lobe::BlinnPhong, Lobe::BlinnPhongBrdf] {
+        let o = prove(lobe, &r("-2"), &r("-2"), &r("30"), &|_| ());
+        let w = o.witness.expect("a witness");
+        let p = 128;
+        let nf = Float::with_val(p, -2);
+        let deg = r(&w.alpha_deg);
+        let alpha =
+            Float::with_val(p, Float::with_val(p, rug::float::Constant::Pi) * &deg) / 180u32;
+        let e = single(lobe, &nf, &alpha).unwrap();
+        let e0 = single(lobe, &nf, &Float::with_val(p, 0)).unwrap();
+        let m = e0.sub(&e).div(&e0).mid().to_f64();
+        let (lo, hi): (f64, f64) = (w.margin[0].parse().unwrap(), w.margin[1].parse().unwrap());
+        assert!(lo <= m && m <= hi && hi < 0.0, "{lobe}: {m} outside {w:?}");
     }
 }
 

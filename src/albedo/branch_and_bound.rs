@@ -387,8 +387,12 @@ fn bound(data: &StripData, n0: &Rational, n1: &Rational, divided: bool) -> Inter
 pub(super) fn normal_energy(lobe: Lobe, n: &Rational, p: u32) -> Interval {
     let nn = Interval::rational(n, p);
     let two_pi = Interval::pi(p).mul_pow2(1);
+    // (1 − 2^(−e/2))/e = ∫ u^(e−1) over [1/√2, 1], which is ln 2/2 at e = 0 (n = −2, −4).
     let tail = |k: i64| {
         let e = nn.add(&int(k, p));
+        if e.is_point() && e.lo().is_zero() {
+            return Interval::ln2(p).mul_pow2(-1);
+        }
         int(1, p).sub(&e.mul_pow2(-1).neg().exp2()).div(&e)
     };
     match lobe {

@@ -12,8 +12,9 @@
 //! - `phong-brdf`, −2 < n ≤ −1: refuted — E(α) = ∞ for every α > 0;
 //! - `blinn-phong`: proved for n ≥ 0 (flat at n = 0) and refuted for n < 0, by a single
 //!   crossing in u = N·H: E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du with D ≥ 0 below u₀ = 1/√2 and
-//!   ≤ 0 above; the evidence is an estimate (both computations, whose quadrature bounds are
-//!   estimates) of E(30°)/E(0) in the middle of the range;
+//!   ≤ 0 above; the evidence is, where refuted, a certified counterexample from the interval
+//!   route ([`super::branch_and_bound`]), and where proved an estimate (both computations, whose
+//!   quadrature bounds are estimates) of E(30°)/E(0) in the middle of the range;
 //! - `blinn-phong-brdf`: proved for n ≥ 0 (flat at n = 0) and refuted for n < 0, by dominance:
 //!   the mass M_α(t) of N·V dω above N·H = t is at most M₀(t) for every t (the bathtub principle
 //!   with Theorem 5's bound), and E(α) − E(0) = n∫ s^(n−1)(M_α − M₀) ds; the evidence is the same
@@ -109,6 +110,16 @@ pub enum Evidence {
         certified: bool,
         /// Whether the second, independent computation took part.
         cross_checked: bool,
+    },
+    /// A certified counterexample from the interval route (docs/math.md, § The interval
+    /// route): E(0) − E(α) enclosed below 0 on cells of N·H at one exponent and angle.
+    Witness {
+        /// The exponent, exact.
+        n: String,
+        /// The angle, degrees, exact.
+        alpha_deg: String,
+        /// The enclosure of (E(0) − E(α))/E(0), 6 digits rounded outward: below 0.
+        margin: [String; 2],
     },
     /// E(α) = ∞ for α > 0, by the argument of the theorem.
     Infinite,
@@ -385,6 +396,20 @@ pub fn findings(
                 }
             }
             (_, Route::Divergence) => Evidence::Infinite,
+            // Where Theorems 5 and 6 refute, the interval route's search from 30° finds a
+            // point where E(α) > E(0), enclosed (not at n = −1, where its weights divide by
+            // n + 1: there, and where proved, the two quadratures' estimate).
+            (Status::Refuted, Route::SingleCrossing | Route::Dominance) => {
+                let o = super::branch_and_bound::prove(lobe, &mid, &mid, &30.into(), &|_| ());
+                match o.witness {
+                    Some(w) => Evidence::Witness {
+                        n: w.n,
+                        alpha_deg: w.alpha_deg,
+                        margin: w.margin,
+                    },
+                    None => ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?,
+                }
+            }
             (_, Route::SingleCrossing | Route::Dominance) => {
                 ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?
             }

@@ -536,20 +536,40 @@ fn albedo_pages() -> Result<Vec<Page>> {
          so below n = 2 the boxes bound the loss per unit of n. `--certificate` writes the boxes, \
          and `--check-certificate` re-verifies each one with its own enclosure of the \
          integrand.\n\n\
-         Every box of n ∈ [0, 1024] × α ∈ [5°, 90°] is proved for all four lobes. The charts \
-         below are from that run; the command, its output and timing are in \
-         [docs/albedo/](../albedo/README.md).\n\n\
+         Every box of n ∈ [0, 1024] × α ∈ [5°, 90°] is proved for all four lobes \
+         (`brdfnorm albedo --prove-max --n 0..=1024`; the run, its timing and the charts of all \
+         four lobes are in the repository's `docs/albedo/`). The chart below is computed with \
+         this page: the boxes of `phong-brdf` on that range, each coloured by its certified \
+         margin.\n\n\
          What remains open: the route stops at α = 5° (`--from-deg` moves it). Every margin \
          vanishes like α² as α → 0, so the strip (0°, 5°) rests on the theorems alone. The \
          Blinn–Phong ratios printed above are estimates, since their quadrature bounds are not \
          proved; the interval route does not use them.\n"
     );
-    for lobe in Lobe::ALL {
-        let _ = writeln!(
-            s,
-            "![{lobe}: certified margin over (n, α)](../albedo/peak-margin-{lobe}.svg)\n"
-        );
-    }
+    let run = crate::albedo::branch_and_bound::prove(
+        Lobe::PhongBrdf,
+        &0.into(),
+        &1024.into(),
+        &5.into(),
+        &|_| (),
+    );
+    let name = "albedo/peak-margin-phong-brdf.svg".to_string();
+    pages.push(svg_page(
+        name.clone(),
+        crate::report::chart::peak_margin(Lobe::PhongBrdf, &run),
+    )?);
+    let _ = writeln!(
+        s,
+        "![phong-brdf: certified margin over (n, α)]({name})\n\n{} boxes in {} strips, {}; the \
+         smallest certified margin is {}.\n",
+        run.boxes,
+        run.strips,
+        match run.verdict {
+            crate::albedo::branch_and_bound::Verdict::Proved => "all proved".to_string(),
+            _ => format!("NOT all proved ({} undecided)", run.undecided.len()),
+        },
+        run.min_margin.as_deref().unwrap_or("none")
+    );
     pages.push(Page {
         path: "albedo.md".into(),
         text: s,

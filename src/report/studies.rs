@@ -749,6 +749,16 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
                 "at n = {}, α* = {alpha_star_deg}° and the gain needs {bits} bits: not computed",
                 n.replace('-', "−")
             ),
+            Evidence::Witness {
+                n,
+                alpha_deg,
+                margin,
+            } => format!(
+                "certified counterexample (interval route) at n = {}, α = {alpha_deg}°: (E(0) − E(α))/E(0) ∈ [{}, {}]",
+                n.replace('-', "−"),
+                margin[0].replace('-', "−"),
+                margin[1].replace('-', "−")
+            ),
             Evidence::Infinite => {
                 "the arc R·V = 0 rises above the horizon, where the lobe is not integrable".into()
             }
