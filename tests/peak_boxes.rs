@@ -4,7 +4,7 @@
 //! confirm, and the checker rejects a certificate with a box removed, a strip removed, an
 //! enclosure moved, or too few cells.
 
-use brdfnorm::albedo::box_check::{CheckError, check};
+use brdfnorm::albedo::box_check::{CheckError, NBox, check};
 use brdfnorm::albedo::branch_and_bound::{Verdict, prove};
 use brdfnorm::albedo::{both, single};
 use brdfnorm::lobe::Lobe;
@@ -172,6 +172,24 @@ fn a_tampered_certificate_is_rejected_at_the_box_that_fails() {
             assert_eq!(strip, 0);
             assert!(reason.contains("not > 0"), "{reason}");
         }
+        other => panic!("{other:?}"),
+    }
+    // Each strip's boxes merged into one wide box, its enclosure left open: the negative cells
+    // must count at the box's larger weight (n₀), and then the lower bound is not positive.
+    let mut bad = good.clone();
+    for s in &mut bad.strips {
+        let (first, last) = (
+            s.boxes[0].n[0].clone(),
+            s.boxes.last().unwrap().n[1].clone(),
+        );
+        s.boxes = vec![NBox {
+            n: [first, last],
+            divided: false,
+            d: ["-1e9".into(), "1e9".into()],
+        }];
+    }
+    match check(&bad) {
+        Err(CheckError::Box { reason, .. }) => assert!(reason.contains("not > 0"), "{reason}"),
         other => panic!("{other:?}"),
     }
     // A D/n box where the lobe is not flat at n = 0.
