@@ -513,7 +513,9 @@ that is not a certificate (the others are still checked).")]
         check_max: bool,
         /// What is proved of E(α) ≤ E(0) for all α, range by range of n: the theorem, its route,
         /// and the evidence computed on enclosures (certified counterexamples where it fails).
-        /// Exit status 0 when every range is proved, 1 when one is refuted, open or undefined.
+        /// Also the interval route on the range's part at n ≥ 0: boxes of n × α from --from-deg
+        /// to 90°, each proved on enclosures. Exit status 0 when every range and every lobe's
+        /// boxes are proved, 1 when a range is refuted or undefined or a box is not proved.
         #[arg(long, conflicts_with_all = ["check_max", "table", "cross_check", "angles", "step"])]
         prove_max: bool,
         /// With --prove-max: the smallest light angle of the interval route, degrees (default
