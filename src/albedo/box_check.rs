@@ -319,20 +319,20 @@ fn weight(x: &Interval, m: &Rational, divided: bool) -> Interval {
 
 /// D (or D/n) over the box from the cells: each cell's factor with the weight at the end of
 /// the box that makes its contribution least (for the lower bound) or most (upper).
+/// `at_n0` and `at_n1` are the cells' weights at n₀ and n₁.
 fn enclose(
     cells: &[(Interval, Interval)],
-    n0: &Rational,
-    n1: &Rational,
+    at_n0: &[Interval],
+    at_n1: &[Interval],
     divided: bool,
 ) -> Interval {
     let mut lo = Float::with_val(PREC, 0);
     let mut hi = Float::with_val(PREC, 0);
-    for (x, d) in cells {
+    for (((_, d), at0), at1) in cells.iter().zip(at_n0).zip(at_n1) {
         let g = if divided { d.neg() } else { d.clone() };
         if !g.is_bounded() {
             return Interval::entire(PREC);
         }
-        let (at1, at0) = (weight(x, n1, divided), weight(x, n0, divided));
         let low = if *g.lo() >= 0 { &at1 } else { &at0 };
         let high = if *g.hi() >= 0 { &at0 } else { &at1 };
         let l = Interval::point(g.lo().clone()).mul(low);
@@ -398,6 +398,7 @@ pub fn check(cert: &Certificate) -> Result<Checked, CheckError> {
         at = a1.clone();
         let cells = integrand(lobe, &a0, &a1, strip.cells);
         let mut n_at = a.clone();
+        let mut last: Option<(Rational, bool, Vec<Interval>)> = None;
         for (j, nb) in strip.boxes.iter().enumerate() {
             let n0 = rational(&nb.n[0], "an exponent")?;
             let n1 = rational(&nb.n[1], "an exponent")?;
@@ -421,7 +422,20 @@ pub fn check(cert: &Certificate) -> Result<Checked, CheckError> {
             if !nb.divided && n0 <= -1 && matches!(lobe, Lobe::Phong | Lobe::PhongBrdf) {
                 return Err(fail("tⁿ is not integrable at 0 for n ≤ −1".into()));
             }
-            let own = enclose(&cells, &n0, &n1, nb.divided);
+            // A box's n₀ is the last box's n₁: its weights are computed once.
+            let at = |m: &Rational| -> Vec<Interval> {
+                cells
+                    .iter()
+                    .map(|(x, _)| weight(x, m, nb.divided))
+                    .collect()
+            };
+            let at0 = match last.take() {
+                Some((m, dv, w)) if m == n0 && dv == nb.divided => w,
+                _ => at(&n0),
+            };
+            let at1 = if n1 == n0 { at0.clone() } else { at(&n1) };
+            let own = enclose(&cells, &at0, &at1, nb.divided);
+            last = Some((n1.clone(), nb.divided, at1));
             if *own.lo() <= 0 {
                 return Err(fail(format!(
                     "the checker's lower bound of {} is {}, not > 0",

@@ -107,7 +107,7 @@ pub struct BoxMargin {
 }
 
 /// sin α and cos α over α ∈ [lo, hi] ⊂ [0, π/2] (radians, enclosed), by monotonicity.
-pub(super) fn trig(alpha: &Interval) -> (Interval, Interval) {
+fn trig(alpha: &Interval) -> (Interval, Interval) {
     let p = alpha.prec();
     let quarter = Interval::pi(p).mul_pow2(-1);
     let sin_lo = Float::with_val_round(p, alpha.lo().sin_ref(), Round::Down).0;
@@ -127,7 +127,7 @@ pub(super) fn trig(alpha: &Interval) -> (Interval, Interval) {
 }
 
 /// α in degrees (exact) as radians, enclosed.
-pub(super) fn radians(deg: &Rational, p: u32) -> Interval {
+fn radians(deg: &Rational, p: u32) -> Interval {
     Interval::rational(deg, p)
         .mul(&Interval::pi(p))
         .div(&Interval::rational(&Rational::from(180), p))
@@ -135,7 +135,7 @@ pub(super) fn radians(deg: &Rational, p: u32) -> Interval {
 
 /// The graded layout of `k` cells on [lo, hi]: x_j = hi − (hi − lo)(1 − j/k)³, fine at the top,
 /// where xⁿ gathers for large n and where the clipped integrand has its square-root edge.
-pub(super) fn layout(lo: &Float, hi: &Float, k: u32) -> Vec<Float> {
+fn layout(lo: &Float, hi: &Float, k: u32) -> Vec<Float> {
     let p = lo.prec();
     let w = Float::with_val(p, hi - lo);
     let mut xs: Vec<Float> = (0..=k)
@@ -155,11 +155,6 @@ struct Cell {
     lo: Float,
     hi: Float,
     d: Interval,
-}
-
-/// The strip's cells, n-free.
-struct StripData {
-    cells: Vec<Cell>,
 }
 
 fn int(v: i64, p: u32) -> Interval {
@@ -235,7 +230,7 @@ fn blinn_normal(brdf: bool, u: &Interval) -> Interval {
 }
 
 /// The strip's cells for the lobe over angles [a0, a1] (degrees), `k` in the clipped part.
-fn strip_data(lobe: Lobe, a0: &Rational, a1: &Rational, k: u32) -> StripData {
+fn strip_data(lobe: Lobe, a0: &Rational, a1: &Rational, k: u32) -> Vec<Cell> {
     let p = PREC;
     let alpha = Interval::from_ends(radians(a0, p).lo().clone(), radians(a1, p).hi().clone());
     let (s, c) = trig(&alpha);
@@ -305,50 +300,61 @@ fn strip_data(lobe: Lobe, a0: &Rational, a1: &Rational, k: u32) -> StripData {
             }
         }
     }
-    StripData { cells }
+    cells
 }
 
-/// ∫ xᵐ over [x0, x1], enclosed (m + 1 > 0 when x0 = 0).
-fn power_weight(x0: &Float, x1: &Float, m: &Interval) -> Interval {
+/// G with ∫_cell weight = G(x₁) − G(x₀): x^(m+1)/(m+1) for ∫ xᵐ (m + 1 > 0 when x = 0), and
+/// (x − x^(m+1)/(m+1))/m for ∫ (1 − xᵐ)/m, whose limit at m = 0 is x − x ln x (∫ −ln x).
+fn antiderivative(x: &Float, m: &Interval, divided: bool) -> Interval {
     let p = m.prec();
-    let m1 = m.add(&int(1, p));
-    let at = |x: &Float| {
-        if x.is_zero() {
-            int(0, p)
-        } else {
-            Interval::point(x.clone()).pow(&m1)
-        }
-    };
-    at(x1).sub(&at(x0)).div(&m1)
-}
-
-/// ∫ (1 − xᵐ)/m over [x0, x1], enclosed; at m = 0 its limit ∫ −ln x = [x − x ln x].
-fn divided_weight(x0: &Float, x1: &Float, m: &Interval) -> Interval {
-    let p = m.prec();
-    if m.is_point() && m.lo().is_zero() {
-        let f = |x: &Float| {
-            if x.is_zero() {
-                int(0, p)
-            } else {
-                let xi = Interval::point(x.clone());
-                xi.sub(&xi.mul(&xi.ln()))
-            }
-        };
-        return f(x1).sub(&f(x0));
+    if x.is_zero() {
+        return int(0, p);
     }
-    let h = Interval::point(x1.clone()).sub(&Interval::point(x0.clone()));
-    h.sub(&power_weight(x0, x1, m)).div(m)
+    let xi = Interval::point(x.clone());
+    if divided && m.is_point() && m.lo().is_zero() {
+        return xi.sub(&xi.mul(&xi.ln()));
+    }
+    let m1 = m.add(&int(1, p));
+    let power = xi.pow(&m1).div(&m1);
+    if divided {
+        xi.sub(&power).div(m)
+    } else {
+        power
+    }
+}
+
+/// Each cell's weight at exponent m, enclosed: differences of [`antiderivative`] at the cells'
+/// ends, each shared end evaluated once (the cells are contiguous).
+fn weights(cells: &[Cell], m: &Interval, divided: bool) -> Vec<Interval> {
+    let mut out = Vec::with_capacity(cells.len());
+    let mut prev: Option<(&Float, Interval)> = None;
+    for c in cells {
+        let g0 = match prev.take() {
+            Some((x, g)) if *x == c.lo => g,
+            _ => antiderivative(&c.lo, m, divided),
+        };
+        let g1 = antiderivative(&c.hi, m, divided);
+        out.push(g1.sub(&g0));
+        prev = Some((&c.hi, g1));
+    }
+    out
 }
 
 /// The enclosure of D over [n0, n1] (of D/n when `divided`), from the strip's cells.
-fn bound(data: &StripData, n0: &Rational, n1: &Rational, divided: bool) -> Interval {
+fn bound(cells: &[Cell], n0: &Rational, n1: &Rational, divided: bool) -> Interval {
     let p = PREC;
     let (m0, m1) = (Interval::rational(n0, p), Interval::rational(n1, p));
+    // The weight falls with n: small at n₁, large at n₀.
+    let small = weights(cells, &m1, divided);
+    let large = if n0 == n1 {
+        small.clone()
+    } else {
+        weights(cells, &m0, divided)
+    };
     let zero = Float::with_val(p, 0);
     let (mut lo, mut hi) = (int(0, p), int(0, p));
-    for cell in &data.cells {
-        // D = Σ ∫ xⁿ d, or D/n = Σ ∫ w·(−d): the integrand's factor g and the weights at the
-        // box's ends (the weight falls with n: small at n₁, large at n₀).
+    for ((cell, w_small), w_large) in cells.iter().zip(&small).zip(&large) {
+        // D = Σ ∫ xⁿ d, or D/n = Σ ∫ w·(−d): the integrand's factor g.
         let g = if divided {
             cell.d.neg()
         } else {
@@ -357,22 +363,14 @@ fn bound(data: &StripData, n0: &Rational, n1: &Rational, divided: bool) -> Inter
         if !g.is_bounded() {
             return Interval::entire(p);
         }
-        let weight = |m: &Interval| {
-            if divided {
-                divided_weight(&cell.lo, &cell.hi, m)
-            } else {
-                power_weight(&cell.lo, &cell.hi, m)
-            }
-        };
-        let (w_small, w_large) = (weight(&m1), weight(&m0));
         let pick = |end: &Float, up: bool| -> Interval {
             let e = Interval::point(end.clone());
             // A positive factor counts with the weight that makes it least (lower bound) or most
             // (upper bound); a negative one the other way round.
             let w = if (*end >= zero) != up {
-                &w_small
+                w_small
             } else {
-                &w_large
+                w_large
             };
             e.mul(w)
         };
@@ -384,7 +382,7 @@ fn bound(data: &StripData, n0: &Rational, n1: &Rational, divided: bool) -> Inter
 
 /// E(0) at n (the closed forms of docs/math.md): 2π/(n+1), 2π/(n+2),
 /// 8π(1 − 2^(−(n+2)/2))/(n+2), 8π[2(1 − 2^(−(n+4)/2))/(n+4) − (1 − 2^(−(n+2)/2))/(n+2)].
-pub(super) fn normal_energy(lobe: Lobe, n: &Rational, p: u32) -> Interval {
+fn normal_energy(lobe: Lobe, n: &Rational, p: u32) -> Interval {
     let nn = Interval::rational(n, p);
     let two_pi = Interval::pi(p).mul_pow2(1);
     // (1 − 2^(−e/2))/e = ∫ u^(e−1) over [1/√2, 1], which is ln 2/2 at e = 0 (n = −2, −4).
@@ -422,7 +420,7 @@ type Proved = (Rational, Rational, bool, Interval);
 /// Cover [a, b] in n for one strip: the boxes, or the first box that fails at the finest width.
 fn cover(
     lobe: Lobe,
-    data: &StripData,
+    data: &[Cell],
     a: &Rational,
     b: &Rational,
 ) -> Result<Vec<Proved>, (Rational, Rational)> {
@@ -524,13 +522,15 @@ fn search(
     tick: &(dyn Fn(&Rational) + Sync),
 ) -> Part {
     use std::sync::atomic::Ordering;
-    let mut todo = vec![(lo.clone(), hi.clone(), CELLS)];
+    // Each strip with its cells when they were already computed (by the refinement below).
+    let mut todo: Vec<(Rational, Rational, u32, Option<Vec<Cell>>)> =
+        vec![(lo.clone(), hi.clone(), CELLS, None)];
     let mut part = Part::default();
-    while let Some((a0, a1, k)) = todo.pop() {
+    while let Some((a0, a1, k, known)) = todo.pop() {
         if stop.load(Ordering::Relaxed) {
             break;
         }
-        let data = strip_data(lobe, &a0, &a1, k);
+        let data = known.unwrap_or_else(|| strip_data(lobe, &a0, &a1, k));
         match cover(lobe, &data, a, b) {
             Ok(boxes) => {
                 let mut out = Vec::new();
@@ -578,28 +578,35 @@ fn search(
                 // Refine what limits the failing box: its cells (twice as many) or its angles
                 // (each half), whichever lifts its lower bound more.
                 let divided = flat_at_zero(lobe) && n0 >= 0 && n1 <= DIVIDED_UP_TO;
-                let at = |x0: &Rational, x1: &Rational, kk: u32| {
-                    bound(&strip_data(lobe, x0, x1, kk), &n0, &n1, divided)
-                        .lo()
-                        .clone()
-                };
+                let at = |cells: &[Cell]| bound(cells, &n0, &n1, divided).lo().clone();
                 let mid = Rational::from(&a0 + &a1) / 2u32;
                 let can_split = Rational::from(&a1 - &a0) * Rational::from(1u32 << 20) > 1u32;
-                let by_width = can_split.then(|| at(&a0, &mid, k).min(&at(&mid, &a1, k)));
-                let by_cells = (k < MAX_CELLS).then(|| at(&a0, &a1, k * 2));
-                match (by_width, by_cells) {
-                    (Some(w), Some(c)) if c > w => todo.push((a0, a1, k * 2)),
-                    (Some(_), _) => {
-                        todo.push((mid.clone(), a1, k));
-                        todo.push((a0, mid, k));
-                    }
-                    (None, Some(_)) => todo.push((a0, a1, k * 2)),
-                    (None, None) => part.undecided.push([
+                let halves = can_split.then(|| {
+                    (
+                        strip_data(lobe, &a0, &mid, k),
+                        strip_data(lobe, &mid, &a1, k),
+                    )
+                });
+                let doubled = (k < MAX_CELLS).then(|| strip_data(lobe, &a0, &a1, k * 2));
+                let by_width = halves.as_ref().map(|(l, r)| at(l).min(&at(r)));
+                let by_cells = doubled.as_deref().map(at);
+                let more_cells = match (by_width, by_cells) {
+                    (Some(w), Some(c)) => c > w,
+                    (None, c) => c.is_some(),
+                    (Some(_), None) => false,
+                };
+                if more_cells {
+                    todo.push((a0, a1, k * 2, doubled));
+                } else if let Some((left, right)) = halves {
+                    todo.push((mid.clone(), a1, k, Some(right)));
+                    todo.push((a0, mid, k, Some(left)));
+                } else {
+                    part.undecided.push([
                         a0.to_string(),
                         a1.to_string(),
                         n0.to_string(),
                         n1.to_string(),
-                    ]),
+                    ]);
                 }
             }
         }

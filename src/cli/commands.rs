@@ -270,7 +270,7 @@ fn albedo_peak(r: req::AlbedoPeak) -> Result<u8> {
     print_out(&if r.json {
         studies::peak_json(&findings, &runs)
     } else {
-        studies::peak_text(&findings) + &studies::peak_boxes_text(&runs, &r.from_deg)
+        studies::peak_text(&findings) + &studies::peak_boxes_text(&runs)
     })?;
     let proved = findings
         .iter()

@@ -542,12 +542,15 @@ pub struct BoxRun {
 
 /// `albedo --prove-max`, the interval route: per lobe its verdict, boxes, smallest certified
 /// margin and time.
-pub fn peak_boxes_text(runs: &[BoxRun], from_deg: &rug::Rational) -> String {
+pub fn peak_boxes_text(runs: &[BoxRun]) -> String {
     use crate::albedo::branch_and_bound::Verdict;
     let Some(first) = runs.first() else {
         return String::new();
     };
-    let n = &first.outcome.certificate.n;
+    let (n, from_deg) = (
+        &first.outcome.certificate.n,
+        &first.outcome.certificate.alpha_deg[0],
+    );
     let mut s = format!(
         "\nThe interval route (docs/math.md, § The interval route): E(0) − E(α) enclosed on boxes\n\
          of n × α, n ∈ [{}, {}], α ∈ [{from_deg}°, 90°], the integrand's enclosure n-free per cell.\n\n",
