@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Mutation check of the rounding decision, the enclosures, the certificate checker and the
-# interval route's prover and checker: each mutant below weakens one line of the source; the tests
-# named must fail on every one. The tree is restored after each mutant (and on exit), so the
+# Mutation check of the rounding decision, the enclosures (intervals, and balls with their radius
+# arithmetic), the certificate checker and the interval route's prover and checker: each mutant
+# below weakens one line of the source; the tests named must fail on every one. The tree is restored after each mutant (and on exit), so the
 # check never leaves a mutated file behind.
 #
 # Usage: scripts/mutation-check.sh [PATTERN]   (about a minute per mutant: one incremental build
@@ -109,6 +109,42 @@ MUTANTS=(
     '            let w = if (*end >= zero) != up {'
     '            let w = if !up {'
     'peak_boxes'
+  'src/numeric/mag.rs'
+    '            ((m >> s) as u64 + u64::from(up && lost), e + i64::from(s))'
+    '            ((m >> s) as u64, e + i64::from(s))'
+    'ball'
+  'src/numeric/ball.rs'
+    '        Some(e) => Mag::pow2(i64::from(e) - i64::from(v.prec()) - 1),'
+    '        Some(_) => Mag::ZERO,'
+    'ball enclosure'
+  'src/numeric/ball.rs'
+    '            .add(&b.mul(&self.rad))'
+    '            .add(&Mag::ZERO)'
+    'ball'
+  'src/numeric/ball.rs'
+    '            num.div(&b_lo.mul_lower(&gap)).add(&err)'
+    '            num.div(&b_lo.mul(&b_lo)).add(&err)'
+    'ball'
+  'src/numeric/ball.rs'
+    '            .div(&lower.sqrt_lower().mul_lower(&Mag::from_u64(2)));'
+    '            .div(&lower.sqrt_lower().mul_lower(&Mag::from_u64(4)));'
+    'ball'
+  'src/numeric/ball.rs'
+    '            .mul(&self.rad.expm1())'
+    '            .mul(&self.rad)'
+    'ball'
+  'src/numeric/ball.rs'
+    '        Ball::new(mid, self.rad.div(&lower).add(&err))'
+    '        Ball::new(mid, self.rad.div(&Mag::from_float_lower(&self.mid)).add(&err))'
+    'ball'
+  'src/numeric/decimal.rs'
+    '    let dist = inside.min(below);'
+    '    let dist = inside;'
+    'ball hard_to_round digits'
+  'src/numeric/decimal.rs'
+    '    let limit = Mag::from_float_lower(&twice).mul_lower(&Mag::pow2(-1));'
+    '    let limit = Mag::from_float_lower(&twice).mul_lower(&Mag::pow2(9));'
+    'ball hard_to_round digits'
 )
 
 backup="$(mktemp -d)"

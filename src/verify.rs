@@ -307,14 +307,14 @@ fn check_one(
             fail(Check::Binomial, b.to_string(), c.to_string());
         }
     }
-    // Digits. The reference is route (b), the direct integral's exact value (A + B√2)/(L·π),
-    // enclosed and rounded. Held to it:
-    // - the digits `factor` prints (lobe::digits: the closed form of docs/math.md, exactly) —
-    //   direct integration shares no formula with it;
+    // Digits. The reference is route (b), the direct integral's exact value E = π(A + B√2)/L,
+    // enclosed and rounded (F as 1/E: the exact inverse of a + b√2 with thousands of bits would
+    // cost more than all the rest). Held to it:
+    // - the digits `factor` prints (lobe::digits: the closed form of docs/math.md, exactly, and
+    //   F as its exact inverse) — direct integration shares no formula with it;
     // - the real-n evaluation of lobe/float.rs at this n (2^(−n/2) by exp2, the 0/0 points by
-    //   expm1), which shares no code with the exact values' evaluation but the interval type;
+    //   expm1), which shares no code with the exact values' evaluation but the ball type;
     // - route (a)'s digits, when route (a) differs from (b) (equal exact values give equal digits).
-    let (fa, fb) = (a.factor(), b.factor());
     let printed_n = Exponent::from_integer(n);
     let nq = Rational::from(n);
     let pairs = [
@@ -326,8 +326,8 @@ fn check_one(
         ),
         (
             Check::FactorDigits,
-            ExactValue::Factor(&fa),
-            ExactValue::Factor(&fb),
+            ExactValue::FactorOf(&a),
+            ExactValue::FactorOf(&b),
             Quantity::Factor,
         ),
     ];

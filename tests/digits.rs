@@ -6,16 +6,18 @@ use rug::{Float, Rational};
 
 #[test]
 fn known_constants() {
-    let pi = round_to_digits::<brdfnorm::numeric::Error>(50, 0, |p| Ok(Interval::pi(p))).unwrap();
+    let pi =
+        round_to_digits::<brdfnorm::numeric::Error, _>(50, 0, |p| Ok(Interval::pi(p))).unwrap();
     assert_eq!(
         pi.to_string(),
         "3.1415926535897932384626433832795028841971693993751"
     );
-    let ln2 = round_to_digits::<brdfnorm::numeric::Error>(20, 0, |p| Ok(Interval::ln2(p))).unwrap();
+    let ln2 =
+        round_to_digits::<brdfnorm::numeric::Error, _>(20, 0, |p| Ok(Interval::ln2(p))).unwrap();
     assert_eq!(ln2.to_string(), "0.69314718055994530942");
     // Round half: π to 3 digits is 3.14, to 5 is 3.1416 (…926 rounds up).
     assert_eq!(
-        round_to_digits::<brdfnorm::numeric::Error>(5, 0, |p| Ok(Interval::pi(p)))
+        round_to_digits::<brdfnorm::numeric::Error, _>(5, 0, |p| Ok(Interval::pi(p)))
             .unwrap()
             .to_string(),
         "3.1416"
@@ -26,7 +28,7 @@ fn known_constants() {
 fn carry_propagates_into_a_new_decade() {
     // 9.9999996 to 6 digits is 10.0000.
     let x = Rational::from((99_999_996, 10_000_000));
-    let d = round_to_digits::<brdfnorm::numeric::Error>(6, 0, |p| Ok(Interval::rational(&x, p)))
+    let d = round_to_digits::<brdfnorm::numeric::Error, _>(6, 0, |p| Ok(Interval::rational(&x, p)))
         .unwrap();
     assert_eq!(
         d,
@@ -59,7 +61,7 @@ fn midpoints_are_undecided() {
 
 #[test]
 fn an_unbounded_enclosure_is_reported_not_printed() {
-    let r = round_to_digits::<brdfnorm::numeric::Error>(10, 0, |p| Ok(Interval::entire(p)));
+    let r = round_to_digits::<brdfnorm::numeric::Error, _>(10, 0, |p| Ok(Interval::entire(p)));
     assert!(matches!(
         r,
         Err(brdfnorm::numeric::Error::RoundingUndecided { .. })
@@ -72,7 +74,7 @@ fn an_unbounded_enclosure_is_reported_not_printed() {
 fn an_enclosure_that_never_narrows_fails_after_the_schedule() {
     let mut calls = 0u32;
     let mut precs = Vec::new();
-    let r = round_to_digits::<brdfnorm::numeric::Error>(2, 0, |p| {
+    let r = round_to_digits::<brdfnorm::numeric::Error, _>(2, 0, |p| {
         calls += 1;
         precs.push(p);
         let eps = Float::with_val(p, 2f64.powi(-60));
@@ -101,9 +103,9 @@ fn an_enclosure_that_never_narrows_fails_after_the_schedule() {
 
 #[test]
 fn digit_limits() {
-    assert!(round_to_digits::<brdfnorm::numeric::Error>(0, 0, |p| Ok(Interval::pi(p))).is_err());
+    assert!(round_to_digits::<brdfnorm::numeric::Error, _>(0, 0, |p| Ok(Interval::pi(p))).is_err());
     assert!(
-        round_to_digits::<brdfnorm::numeric::Error>(1_000_000_000, 0, |p| Ok(Interval::pi(p)))
+        round_to_digits::<brdfnorm::numeric::Error, _>(1_000_000_000, 0, |p| Ok(Interval::pi(p)))
             .is_err()
     );
 }
@@ -129,7 +131,7 @@ proptest! {
     #[test]
     fn rounds_rationals_like_integer_arithmetic(num in 1u64..10_000_000_000, den in 1u64..1_000_000, d in 1u64..15) {
         let x = Rational::from((num, den));
-        let got = round_to_digits::<brdfnorm::numeric::Error>(d, 0, |p| Ok(Interval::rational(&x, p)));
+        let got = round_to_digits::<brdfnorm::numeric::Error, _>(d, 0, |p| Ok(Interval::rational(&x, p)));
         // An exact tie cannot be decided, and is reported as an error rather than guessed.
         let got = match got { Ok(g) => g, Err(_) => return Ok(()) };
         // Reference: scale so that the integer part has d digits, round half up.

@@ -18,9 +18,9 @@ fn lobe_of(i: usize) -> Lobe {
 }
 
 /// An enclosure at `p` bits must be tight and contain the midpoint of the same quantity at 4p.
-fn assert_contains_4x(what: &str, at: impl Fn(u32) -> Interval, p: u32, max_lost: u32) {
-    let a = at(p);
-    let wide = at(4 * p);
+fn assert_contains_4x<I: Into<Interval>>(what: &str, at: impl Fn(u32) -> I, p: u32, max_lost: u32) {
+    let a: Interval = at(p).into();
+    let wide: Interval = at(4 * p).into();
     assert!(
         a.lost_bits().is_some_and(|b| b <= max_lost),
         "{what} at {p} bits: {a:?} lost {:?} bits",

@@ -114,7 +114,7 @@ pub fn table(
 /// One entry, correctly rounded to f32: α = arccos μ carries [`ALPHA_GUARD`] extra bits, as in
 /// [`super::table`].
 fn entry(lobe: Lobe, n: &Rational, mu: &Rational, quantity: Quantity) -> Result<f32> {
-    let v = round_binary::<Error>(Binary::F32, |p| {
+    let v = round_binary::<Error, _>(Binary::F32, |p| {
         let nf = Float::with_val(p, n);
         let alpha = Float::with_val(p + ALPHA_GUARD, mu).acos();
         let e = single(lobe, &nf, &alpha)?;

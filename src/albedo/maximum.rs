@@ -211,12 +211,12 @@ pub fn verdict(lobe: Lobe, n: f64) -> Result<Verdict> {
         (None, None)
     } else {
         let nn = n;
-        let ratio = round_to_digits::<Error>(30, 8, |p| {
+        let ratio = round_to_digits::<Error, _>(30, 8, |p| {
             let nf = Float::with_val(p, nn);
             let a = both(lobe, &nf, &radians(max_at, p))?;
             Ok(a.div(&both(lobe, &nf, &Float::with_val(p, 0))?))
         })?;
-        let factor = round_to_digits::<Error>(30, 8, |p| {
+        let factor = round_to_digits::<Error, _>(30, 8, |p| {
             let nf = Float::with_val(p, nn);
             Ok(both(lobe, &nf, &radians(max_at, p))?.recip())
         })?;

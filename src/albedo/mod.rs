@@ -224,7 +224,7 @@ pub fn table(
             })
         };
         let mut agreement = None;
-        let e = round_to_digits::<Error>(digits, 8, |p| {
+        let e = round_to_digits::<Error, _>(digits, 8, |p| {
             let a = energy(p)?;
             if route == Route::CrossCheck {
                 // Digits the two routes agree to: −log₁₀ of the cross-checked enclosure's
@@ -234,7 +234,7 @@ pub fn table(
             }
             Ok(a)
         })?;
-        let r = round_to_digits::<Error>(digits, 8, |p| {
+        let r = round_to_digits::<Error, _>(digits, 8, |p| {
             // E(0) is closed form on every route.
             let e0 = normal.get(p, || {
                 single(lobe, &Float::with_val(p, n), &Float::with_val(p, 0))

@@ -1,5 +1,5 @@
-//! Big-float enclosures of E(n) and F(n) (interval arithmetic with outward rounding), for real n
-//! and for exact values.
+//! Big-float enclosures of E(n) and F(n) (midpoint–radius balls, [`Ball`]), for real n and for
+//! exact values.
 //!
 //! **Real n** ([`energy_approx`]). The closed forms are 0/0 at n = −2 and n = −4, and evaluating
 //! them as written cancels catastrophically nearby. Write n = r + ε about the nearest root
@@ -21,12 +21,12 @@ use rug::{Float, Integer, Rational};
 
 use super::Result;
 use crate::exact::{QSqrt2, Rat, WithLn2};
-use crate::numeric::Interval;
+use crate::numeric::Ball;
 
 use super::{Energy, Factor, Lobe};
 
 /// An enclosure of E(n) at a real n (an exact rational) and working precision `prec` (see
-/// [`Interval`]). Near the 0/0 exponents the cancelling factor is removed symbolically (module
+/// [`Ball`]). Near the 0/0 exponents the cancelling factor is removed symbolically (module
 /// docs), so the enclosure stays a few ulps wide even at n = −2 ± 10⁻³⁰ and at n = −2 itself,
 /// where the limit 4π ln 2 (or 4π(1 − ln 2), 4π(2 ln 2 − 1)) is evaluated directly.
 ///
@@ -42,10 +42,10 @@ use super::{Energy, Factor, Lobe};
 /// assert!(e.is_tight());
 /// assert!(float::energy_approx(Lobe::Phong, &Rational::from(-1), 100).is_err());
 /// ```
-pub fn energy_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Interval> {
+pub fn energy_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Ball> {
     lobe.check_domain(n)?;
-    let pi = Interval::pi(prec);
-    let q = |r: Rational| Interval::rational(&r, prec);
+    let pi = Ball::pi(prec);
+    let q = |r: Rational| Ball::rational(&r, prec);
     let e = match lobe {
         Lobe::Phong => pi.mul_pow2(1).div(&q(Rational::from(n + 1))),
         Lobe::PhongBrdf => pi.mul_pow2(1).div(&q(Rational::from(n + 2))),
@@ -59,7 +59,7 @@ pub fn energy_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Interval> {
             // 1 + 2^(−r/2)·expm1(−ε ln2/2)/ε, or its limit 1 − 2^(−r/2)·ln2/2 at ε = 0.
             let s = -r / 2; // 2^(−r/2) = 2^s
             let ratio = expm1_ratio(&eps, prec);
-            let one = Interval::point(Float::with_val(prec, 1));
+            let one = Ball::exact(Float::with_val(prec, 1));
             let num = one.add(&ratio.mul_pow2(s));
             pi.mul_pow2(3).mul(&num).div(&q(other))
         }
@@ -72,12 +72,12 @@ pub fn energy_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Interval> {
 }
 
 /// expm1(−ε·ln2/2)/ε, and its limit −ln2/2 at ε = 0.
-fn expm1_ratio(eps: &Rational, prec: u32) -> Interval {
-    let half_ln2 = Interval::ln2(prec).mul_pow2(-1);
+fn expm1_ratio(eps: &Rational, prec: u32) -> Ball {
+    let half_ln2 = Ball::ln2(prec).mul_pow2(-1);
     if eps.is_zero() {
         return half_ln2.neg();
     }
-    let e = Interval::rational(eps, prec);
+    let e = Ball::rational(eps, prec);
     half_ln2.mul(&e).neg().expm1().div(&e)
 }
 
@@ -93,7 +93,7 @@ fn expm1_ratio(eps: &Rational, prec: u32) -> Interval {
 /// let f = float::factor_approx(Lobe::BlinnPhongBrdf, &Rational::from(-4), 100).unwrap();
 /// assert_eq!(f.mid().to_f64(), 0.2060021567885376);
 /// ```
-pub fn factor_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Interval> {
+pub fn factor_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Ball> {
     Ok(energy_approx(lobe, n, prec)?.recip())
 }
 
@@ -102,18 +102,18 @@ pub fn factor_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Interval> {
 /// Converting a and b to floats separately costs two full-precision divisions; this way the only
 /// full-precision operations are √2, one product and one sum, and L joins the caller's single
 /// division (at 10⁶ digits that is most of the difference between F and π alone).
-fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Interval, Interval) {
+fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Ball, Ball) {
     let (a, b) = (x.a().to_rug(), x.b().to_rug());
     let l = Integer::from(a.denom().lcm_ref(b.denom()));
     let int_num = |r: &Rational| r.numer() * Integer::from(l.div_exact_ref(r.denom()));
-    let big = Interval::integer(&int_num(&a), prec);
+    let big = Ball::integer(&int_num(&a), prec);
     let num = if b.is_zero() {
         big
     } else {
-        let sqrt2 = Interval::point(Float::with_val(prec, 2)).sqrt();
-        big.add(&Interval::integer(&int_num(&b), prec).mul(&sqrt2))
+        let sqrt2 = Ball::exact(Float::with_val(prec, 2)).sqrt();
+        big.add(&Ball::integer(&int_num(&b), prec).mul(&sqrt2))
     };
-    (num, Interval::integer(&l, prec))
+    (num, Ball::integer(&l, prec))
 }
 
 /// An enclosure of an element a + b√2 of Q(√2) at `prec` bits: (A + B√2)/L over the common
@@ -127,7 +127,7 @@ fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Interval, Inter
 /// let x = float::qsqrt2_approx(&QSqrt2::new(Rational::from(1), Rational::from(1)), 64);
 /// assert_eq!(x.mid().to_f64(), 2.414213562373095);
 /// ```
-pub fn qsqrt2_approx<R: Rat>(x: &QSqrt2<R>, prec: u32) -> Interval {
+pub fn qsqrt2_approx<R: Rat>(x: &QSqrt2<R>, prec: u32) -> Ball {
     let (num, den) = over_common_denominator(x, prec);
     num.div(&den)
 }
@@ -143,12 +143,12 @@ pub fn qsqrt2_approx<R: Rat>(x: &QSqrt2<R>, prec: u32) -> Interval {
 /// let x = WithLn2::new(QSqrt2::<Rational>::from_i64(4), QSqrt2::from_i64(-4));
 /// assert_eq!(float::with_ln2_approx(&x, 64).mid().to_f64(), 1.2274112777602189);
 /// ```
-pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Interval {
+pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Ball {
     let alg = qsqrt2_approx(x.alg(), prec);
     if x.ln2_part().is_zero() {
         return alg;
     }
-    alg.add(&qsqrt2_approx(x.ln2_part(), prec).mul(&Interval::ln2(prec)))
+    alg.add(&qsqrt2_approx(x.ln2_part(), prec).mul(&Ball::ln2(prec)))
 }
 
 /// An enclosure of an exact energy or factor at `prec` bits.
@@ -164,8 +164,8 @@ pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Interval {
 /// let x = float::exact_approx(ExactValue::Factor(&f), 64);
 /// assert_eq!(x.mid().to_f64(), 1.719518482777268);
 /// ```
-pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Interval {
-    let pi = Interval::pi(prec);
+pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Ball {
+    let pi = Ball::pi(prec);
     match v {
         ExactValue::Energy(Energy { over_pi }) => match over_pi.as_algebraic() {
             Some(alg) => {
@@ -181,6 +181,7 @@ pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Interval {
         ExactValue::Factor(Factor::Reciprocal { energy_over_pi }) => {
             with_ln2_approx(energy_over_pi, prec).mul(&pi).recip()
         }
+        ExactValue::FactorOf(e) => exact_approx(ExactValue::Energy(e), prec).recip(),
     }
 }
 
@@ -191,6 +192,9 @@ pub enum ExactValue<'a, R> {
     Energy(&'a Energy<R>),
     /// F(n).
     Factor(&'a Factor<R>),
+    /// F(n) as 1/E(n), one division more than the exact E: where the exact inverse of E costs
+    /// more than that division (a + b√2 with thousands of bits, at a hundred digits).
+    FactorOf(&'a Energy<R>),
 }
 
 impl<R> Clone for ExactValue<'_, R> {

@@ -28,11 +28,10 @@ fn with_exact<T>(
     f: impl FnOnce(ExactValue<'_, Rational>) -> Result<T>,
 ) -> Result<T> {
     let e = super::closed::energy::<Rational>(lobe, k)?;
-    let fac = e.factor();
-    f(match quantity {
-        Quantity::Energy => ExactValue::Energy(&e),
-        Quantity::Factor => ExactValue::Factor(&fac),
-    })
+    match quantity {
+        Quantity::Energy => f(ExactValue::Energy(&e)),
+        Quantity::Factor => f(ExactValue::Factor(&e.factor())),
+    }
 }
 
 /// E(n) or F(n) correctly rounded to `digits` significant digits.

@@ -1,6 +1,6 @@
 //! Correct rounding to the binary formats a shader or an engine stores: f32 and f64.
 //!
-//! The value comes from an evaluator that encloses it ([`Interval`]). Rounding to nearest is
+//! The value comes from an evaluator that encloses it ([`super::Ball`] or [`super::Interval`]). Rounding to nearest is
 //! monotone, so when both ends of the enclosure round to the same f32 (f64) that is the correctly
 //! rounded value; otherwise the precision grows (Ziv's strategy). F(n) always involves π (and at
 //! n = −2, −4 also ln 2), so it is not a rounding midpoint and the loop ends; a finite precision
@@ -10,7 +10,6 @@ use rug::Float;
 use rug::float::Round;
 use serde::Serialize;
 
-use super::Interval;
 use super::error::Error;
 
 /// A binary floating-point format.
@@ -121,12 +120,12 @@ impl super::ziv_rounding::Target for Binary {
 ///
 /// ```
 /// use brdfnorm::numeric::{Interval, binary::{Binary, round_binary}};
-/// let pi = round_binary::<brdfnorm::numeric::Error>(Binary::F32, |p| Ok(Interval::pi(p))).unwrap();
+/// let pi = round_binary::<brdfnorm::numeric::Error, _>(Binary::F32, |p| Ok(Interval::pi(p))).unwrap();
 /// assert_eq!(pi as f32, std::f32::consts::PI);
 /// ```
-pub fn round_binary<E: From<Error>>(
+pub fn round_binary<E: From<Error>, X: Into<super::Ball>>(
     target: Binary,
-    eval: impl FnMut(u32) -> Result<Interval, E>,
+    eval: impl FnMut(u32) -> Result<X, E>,
 ) -> Result<f64, E> {
     super::ziv_rounding::round(&target, 0, eval)
 }

@@ -236,7 +236,7 @@ impl Interval {
         !(self.lo > 0 || self.hi < 0)
     }
 
-    /// How many of the p bits the width costs: ⌈p + log₂((hi − lo)/|mid|)⌉ clamped to [0, p], 0
+    /// How many of the p bits the width costs, about p + log₂((hi − lo)/|mid|) clamped to [0, p], 0
     /// for a point; `None` when unbounded or when 0 is enclosed (no relative accuracy at all).
     /// The Ziv loop uses it only to size the next precision.
     ///
@@ -253,11 +253,16 @@ impl Interval {
         if self.is_point() {
             return Some(0);
         }
-        let w = Float::with_val(64, &self.hi - &self.lo);
-        let m = Float::with_val(64, self.lo.abs_ref()).min(&Float::with_val(64, self.hi.abs_ref()));
-        let rel = (w / m).log2().to_f64();
-        let bits = (f64::from(self.prec()) + rel).ceil();
-        Some(bits.clamp(0.0, f64::from(self.prec())) as u32)
+        // Read off the exponents (2^(e−1) ≤ |x| < 2^e), not a logarithm: this runs on every
+        // decision, and only steers the next precision.
+        let w = Float::with_val_round(64, &self.hi - &self.lo, Round::Up).0;
+        // 0 is excluded, so the end nearer 0 is lo for a positive interval, hi for a negative one.
+        let m = if self.lo > 0 { &self.lo } else { &self.hi };
+        let (Some(we), Some(me)) = (w.get_exp(), m.get_exp()) else {
+            return Some(0);
+        };
+        let p = i64::from(self.prec());
+        Some((p + i64::from(we) - i64::from(me)).clamp(0, p) as u32)
     }
 
     /// Whether the interval is bounded, excludes 0 and is relatively narrow, (hi − lo) <

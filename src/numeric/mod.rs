@@ -1,14 +1,18 @@
 //! Big-float evaluation with guaranteed digits (rug/MPFR).
 
+mod ball;
 pub mod binary;
 mod decimal;
 mod error;
 mod interval;
+mod mag;
 pub mod pi;
 pub mod precision;
 pub mod quadrature;
 pub mod ziv_rounding;
 
+pub use ball::Ball;
 pub use decimal::{Decimal, Digits, decide, exact_float, round_to_digits};
 pub use error::Error;
 pub use interval::Interval;
+pub use mag::Mag;

@@ -6,6 +6,7 @@
 //! ([`super::binary`]) — differ only in how they round an end; the loop, its first precision,
 //! its growth and its cap are shared here.
 
+use super::ball::Ball;
 use super::error::Error;
 use super::interval::Interval;
 use super::precision;
@@ -31,6 +32,12 @@ pub trait Target {
         let lo = self.round_end(a.lo())?;
         let hi = self.round_end(a.hi())?;
         (lo == hi).then_some(lo)
+    }
+    /// The same decision on a ball: by default on the interval [m − r, m + r] it spans (a
+    /// target whose rounding of an end is costly decides from the midpoint's rounding alone,
+    /// as [`super::Digits`] does).
+    fn decide_ball(&self, b: &Ball) -> Option<Self::Rounded> {
+        self.decide(&b.to_interval())
     }
 }
 
@@ -60,7 +67,7 @@ pub fn schedule_len(digits: u64, slack_bits: u32) -> u32 {
 ///
 /// The first attempt carries [`precision::GUARD_DIGITS`] guard digits plus `slack_bits` of error
 /// amplification known in advance. Each retry at least doubles the precision — more if the
-/// enclosure's width shows that more bits were lost ([`Interval::lost_bits`]) — so a value that
+/// enclosure's width shows that more bits were lost ([`Ball::lost_bits`]) — so a value that
 /// is not a rounding boundary is decided after finitely many attempts; past the cap
 /// [`precision::max_precision`] the loop stops with [`Error::RoundingUndecided`], so an
 /// evaluator whose enclosure never narrows fails instead of hanging.
@@ -71,27 +78,27 @@ pub fn schedule_len(digits: u64, slack_bits: u32) -> u32 {
 /// ```
 /// use brdfnorm::numeric::{Interval, binary::Binary, ziv_rounding::round};
 /// // π to f32 and to f64: the standard library's constants are the correctly rounded values.
-/// let f: f64 = round::<_, brdfnorm::numeric::Error>(&Binary::F32, 0, |p| Ok(Interval::pi(p))).unwrap();
+/// let f: f64 = round::<_, brdfnorm::numeric::Error, _>(&Binary::F32, 0, |p| Ok(Interval::pi(p))).unwrap();
 /// assert_eq!(f as f32, std::f32::consts::PI);
-/// let d: f64 = round::<_, brdfnorm::numeric::Error>(&Binary::F64, 0, |p| Ok(Interval::pi(p))).unwrap();
+/// let d: f64 = round::<_, brdfnorm::numeric::Error, _>(&Binary::F64, 0, |p| Ok(Interval::pi(p))).unwrap();
 /// assert_eq!(d, std::f64::consts::PI);
 /// // An enclosure that never narrows is an error, not a hang.
-/// let never = round::<_, brdfnorm::numeric::Error>(&Binary::F32, 0, |p| {
+/// let never = round::<_, brdfnorm::numeric::Error, _>(&Binary::F32, 0, |p| {
 ///     Ok(Interval::from_ends(rug::Float::with_val(p, 1), rug::Float::with_val(p, 2)))
 /// });
 /// assert!(never.is_err());
 /// ```
-pub fn round<T: Target, E: From<Error>>(
+pub fn round<T: Target, E: From<Error>, X: Into<Ball>>(
     target: &T,
     slack_bits: u32,
-    mut eval: impl FnMut(u32) -> Result<Interval, E>,
+    mut eval: impl FnMut(u32) -> Result<X, E>,
 ) -> Result<T::Rounded, E> {
     let digits = target.digits();
     let max = precision::max_precision(digits);
     let mut prec = precision::initial_precision(digits, slack_bits);
     for _ in 0..schedule_len(digits, slack_bits) {
-        let a = eval(prec)?;
-        if let Some(r) = target.decide(&a) {
+        let a: Ball = eval(prec)?.into();
+        if let Some(r) = target.decide_ball(&a) {
             return Ok(r);
         }
         if prec >= max {

@@ -1,0 +1,534 @@
+//! Midpoint–radius enclosures: a full-precision midpoint rounded to nearest and a radius bounded
+//! above by a small float ([`Mag`]) — the representation of Arb's balls (docs/math.md,
+//! § What "checked" means).
+//!
+//! A [`Ball`] m ± r stands for a real x with |x − m| ≤ r. An operation computes the midpoint once,
+//! rounded to nearest (MPFR reports whether it rounded; if so the error is at most half an ulp),
+//! and the radius from the inputs' radii in a few 30-bit operations rounded up:
+//!
+//! - (a ± r_a) + (b ± r_b) ⊂ (a + b) ± (r_a + r_b);
+//! - (a ± r_a)(b ± r_b) ⊂ ab ± (|a| r_b + |b| r_a + r_a r_b);
+//! - (a ± r_a)/(b ± r_b) ⊂ a/b ± (|a| r_b + |b| r_a)/(|b|(|b| − r_b)), for r_b < |b|;
+//! - √(m ± r) ⊂ √m ± r/(√m + √(m − r)), for r < m (√ is concave: the slope on [m − r, m + r]
+//!   is at most 1/(2√(m − r)), and the secant bound above is exact);
+//! - e^(m ± r) ⊂ e^m ± e^m (e^r − 1), and likewise expm1 and 2ˣ = e^(x ln 2);
+//! - ln(m ± r) ⊂ ln m ± r/(m − r), for r < m (the slope 1/t is at most 1/(m − r));
+//!
+//! each plus the midpoint's own rounding error. Against the endpoint form ([`super::Interval`]),
+//! which rounds every operation twice at full precision, this costs one full-precision rounding
+//! per operation: proving costs little more than estimating. The endpoint form stays where it is
+//! cheaper: at low precision, and for monotone functions over wide arguments, where a first-order
+//! radius would overestimate.
+//!
+//! ```
+//! use brdfnorm::numeric::Ball;
+//! use rug::Float;
+//! // √2 · √2 encloses 2, with a radius of a few ulps at 200 bits.
+//! let r = Ball::exact(Float::with_val(200, 2)).sqrt();
+//! let two = r.mul(&r);
+//! assert!(two.contains(&Float::with_val(200, 2)));
+//! assert!(two.rad().to_float() < Float::with_val(64, 1) >> 196u32);
+//! ```
+
+use std::cmp::Ordering;
+
+use rug::float::{Constant, Round};
+use rug::{Float, Integer, Rational};
+
+use super::interval::Interval;
+use super::mag::Mag;
+
+/// m ± r: a midpoint float and a radius bound (module docs). A ball with an infinite radius
+/// encloses the whole line: nothing is known.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ball {
+    mid: Float,
+    rad: Mag,
+}
+
+/// The bound on |v − x| for v = x rounded to nearest at v's precision, given MPFR's report of the
+/// direction it rounded: 0 if exact, else half an ulp of v, 2^(EXP(v) − p − 1).
+fn rounding_error(v: &Float, dir: Ordering) -> Mag {
+    if dir == Ordering::Equal {
+        return Mag::ZERO;
+    }
+    match v.get_exp() {
+        Some(e) => Mag::pow2(i64::from(e) - i64::from(v.prec()) - 1),
+        // A rounding to 0 (underflow) or to ±∞: no bound from the midpoint.
+        None => Mag::INFINITY,
+    }
+}
+
+/// `expr` at `prec` bits, rounded to nearest, with its rounding error.
+fn nearest<T>(prec: u32, expr: T) -> (Float, Mag)
+where
+    Float: rug::ops::AssignRound<T, Round = Round, Ordering = Ordering>,
+{
+    let (v, dir) = Float::with_val_round(prec, expr, Round::Nearest);
+    let err = rounding_error(&v, dir);
+    (v, err)
+}
+
+impl Ball {
+    /// The whole line at `prec` bits.
+    ///
+    /// ```
+    /// assert!(!brdfnorm::numeric::Ball::entire(64).is_finite());
+    /// ```
+    pub fn entire(prec: u32) -> Ball {
+        Ball {
+            mid: Float::with_val(prec, 0),
+            rad: Mag::INFINITY,
+        }
+    }
+
+    /// The float v exactly: v ± 0.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// assert!(Ball::exact(rug::Float::with_val(64, 3)).rad().is_zero());
+    /// ```
+    pub fn exact(v: Float) -> Ball {
+        if !v.is_finite() {
+            return Ball::entire(v.prec());
+        }
+        Ball {
+            mid: v,
+            rad: Mag::ZERO,
+        }
+    }
+
+    /// m ± r from a midpoint and a radius of the caller's own analysis.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, Mag};
+    /// let b = Ball::new(rug::Float::with_val(64, 1), Mag::pow2(-2));
+    /// assert!(b.contains(&rug::Float::with_val(64, 1.25)) && !b.contains(&rug::Float::with_val(64, 1.5)));
+    /// ```
+    pub fn new(mid: Float, rad: Mag) -> Ball {
+        if !mid.is_finite() {
+            return Ball::entire(mid.prec());
+        }
+        Ball { mid, rad }
+    }
+
+    /// A value correctly rounded to nearest at its precision: v ± ½ulp.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let third = Ball::from_nearest(Float::with_val(53, 1) / 3u32);
+    /// assert!(third.contains(&(Float::with_val(200, 1) / 3u32)));
+    /// ```
+    pub fn from_nearest(v: Float) -> Ball {
+        let err = rounding_error(&v, Ordering::Less);
+        Ball::new(v, err)
+    }
+
+    /// The rational r at `prec` bits: r rounded to nearest ± its rounding error (0 when r is a
+    /// `prec`-bit float).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::{Float, Rational};
+    /// assert!(Ball::rational(&Rational::from((3, 4)), 64).rad().is_zero());
+    /// let tenth = Ball::rational(&Rational::from((1, 10)), 53);
+    /// assert_eq!(tenth.mid().to_f64(), 0.1);
+    /// assert!(!tenth.rad().is_zero());
+    /// ```
+    pub fn rational(r: &Rational, prec: u32) -> Ball {
+        let (v, err) = nearest(prec, r);
+        Ball::new(v, err)
+    }
+
+    /// The integer z at `prec` bits (exact when z fits).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Integer;
+    /// assert!(Ball::integer(&Integer::from(12345), 64).rad().is_zero());
+    /// ```
+    pub fn integer(z: &Integer, prec: u32) -> Ball {
+        let (v, err) = nearest(prec, z);
+        Ball::new(v, err)
+    }
+
+    /// π at `prec` bits: [`super::pi::pi`] (correctly rounded) ± ½ulp.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// let pi = Ball::pi(53);
+    /// assert!(pi.contains(&rug::Float::with_val(300, rug::float::Constant::Pi)));
+    /// ```
+    pub fn pi(prec: u32) -> Ball {
+        Ball::from_nearest(super::pi::pi(prec))
+    }
+
+    /// ln 2 at `prec` bits (MPFR's, correctly rounded) ± ½ulp.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// assert!(Ball::ln2(64).contains(&rug::Float::with_val(300, rug::float::Constant::Log2)));
+    /// ```
+    pub fn ln2(prec: u32) -> Ball {
+        let (v, err) = nearest(prec, Constant::Log2);
+        Ball::new(v, err)
+    }
+
+    /// The ball about the interval's midpoint that holds it.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, Interval};
+    /// use rug::Float;
+    /// let i = Interval::from_ends(Float::with_val(64, 1), Float::with_val(64, 2));
+    /// let b = Ball::from_interval(&i);
+    /// assert_eq!((b.mid().to_f64(), b.rad().to_float().to_f64()), (1.5, 0.5));
+    /// ```
+    pub fn from_interval(i: &Interval) -> Ball {
+        if !i.is_bounded() {
+            return Ball::entire(i.prec());
+        }
+        let mid = i.mid();
+        let up = Float::with_val_round(64, i.hi() - &mid, Round::Up).0;
+        let down = Float::with_val_round(64, &mid - i.lo(), Round::Up).0;
+        Ball::new(mid, Mag::from_float(&up.max(&down)))
+    }
+
+    /// [m − r, m + r] rounded outward at the midpoint's precision.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, Mag};
+    /// let i = Ball::new(rug::Float::with_val(64, 1), Mag::pow2(-1)).to_interval();
+    /// assert_eq!((i.lo().to_f64(), i.hi().to_f64()), (0.5, 1.5));
+    /// ```
+    pub fn to_interval(&self) -> Interval {
+        if !self.is_finite() {
+            return Interval::entire(self.prec());
+        }
+        let (lo, hi) = self.ends(self.prec());
+        Interval::from_ends(lo, hi)
+    }
+
+    /// m − r rounded down and m + r rounded up, at `prec` bits.
+    pub fn ends(&self, prec: u32) -> (Float, Float) {
+        let r = self.rad.to_float();
+        (
+            Float::with_val_round(prec, &self.mid - &r, Round::Down).0,
+            Float::with_val_round(prec, &self.mid + &r, Round::Up).0,
+        )
+    }
+
+    /// The midpoint (a copy, as [`Interval::mid`]; [`Ball::mid_ref`] borrows it).
+    pub fn mid(&self) -> Float {
+        self.mid.clone()
+    }
+    /// The midpoint, borrowed.
+    pub fn mid_ref(&self) -> &Float {
+        &self.mid
+    }
+    /// The radius bound.
+    pub fn rad(&self) -> Mag {
+        self.rad
+    }
+    /// The midpoint's precision in bits.
+    pub fn prec(&self) -> u32 {
+        self.mid.prec()
+    }
+    /// Whether the radius is finite.
+    pub fn is_finite(&self) -> bool {
+        self.rad.is_finite()
+    }
+    /// Whether x lies in [m − r, m + r] (decided exactly).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// assert!(Ball::ln2(64).contains(&rug::Float::with_val(500, rug::float::Constant::Log2)));
+    /// ```
+    pub fn contains(&self, x: &Float) -> bool {
+        if !self.is_finite() {
+            return true;
+        }
+        let (Some(m), Some(xv), Some(r)) = (
+            self.mid.to_rational(),
+            x.to_rational(),
+            self.rad.to_float().to_rational(),
+        ) else {
+            return false;
+        };
+        Rational::from(&m - &xv).abs() <= r
+    }
+
+    /// Whether 0 may be enclosed (r ≥ |m|): the sign is undecided.
+    pub fn contains_zero(&self) -> bool {
+        !self.is_finite() || self.rad >= Mag::from_float_lower(&self.mid)
+    }
+
+    /// How many of the p bits the radius costs, about p + log₂(2r/|m|) clamped to [0, p]: 0 for an
+    /// exact ball, `None` when 0 may be enclosed. Read off the exponents; it only steers how far
+    /// the Ziv loop raises the precision.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// assert!(Ball::pi(64).lost_bits().unwrap() <= 2);
+    /// assert_eq!(Ball::entire(64).lost_bits(), None);
+    /// ```
+    pub fn lost_bits(&self) -> Option<u32> {
+        if self.contains_zero() {
+            return None;
+        }
+        let Some(r) = self.rad.bit_length() else {
+            return Some(0);
+        };
+        let m = i64::from(self.mid.get_exp()?);
+        let p = i64::from(self.prec());
+        Some((p + 2 + r - m).clamp(0, p) as u32)
+    }
+
+    /// Whether the ball is finite, excludes 0 and is narrow — r < 2^(−10)|m| or so: enough for a
+    /// rounding decision to be worth trying.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// assert!(Ball::pi(64).is_tight());
+    /// ```
+    pub fn is_tight(&self) -> bool {
+        self.rad.is_zero()
+            || self
+                .lost_bits()
+                .is_some_and(|b| b.saturating_add(10) < self.prec())
+    }
+
+    fn prec_with(&self, o: &Ball) -> u32 {
+        self.prec().max(o.prec())
+    }
+
+    /// The sum.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::{Float, Rational};
+    /// let s = Ball::rational(&Rational::from((1, 3)), 64).add(&Ball::rational(&Rational::from((2, 3)), 64));
+    /// assert!(s.contains(&Float::with_val(64, 1)));
+    /// ```
+    pub fn add(&self, o: &Ball) -> Ball {
+        let (mid, err) = nearest(self.prec_with(o), &self.mid + &o.mid);
+        Ball::new(mid, self.rad.add(&o.rad).add(&err))
+    }
+
+    /// The difference.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let d = Ball::pi(64).sub(&Ball::pi(64));
+    /// assert!(d.contains(&Float::with_val(64, 0)));
+    /// ```
+    pub fn sub(&self, o: &Ball) -> Ball {
+        let (mid, err) = nearest(self.prec_with(o), &self.mid - &o.mid);
+        Ball::new(mid, self.rad.add(&o.rad).add(&err))
+    }
+
+    /// −x, exact.
+    pub fn neg(&self) -> Ball {
+        Ball {
+            mid: -self.mid.clone(),
+            rad: self.rad,
+        }
+    }
+
+    /// x·2^e, exact.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// assert_eq!(Ball::pi(64).mul_pow2(3).mid().to_f64(), 8.0 * std::f64::consts::PI);
+    /// ```
+    pub fn mul_pow2(&self, e: i32) -> Ball {
+        Ball::new(
+            Float::with_val(self.prec(), &self.mid << e),
+            self.rad.mul(&Mag::pow2(i64::from(e))),
+        )
+    }
+
+    /// The product.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let sq = Ball::pi(64).mul(&Ball::pi(64));
+    /// assert!(sq.contains(&Float::with_val(300, rug::float::Constant::Pi).square()));
+    /// ```
+    pub fn mul(&self, o: &Ball) -> Ball {
+        let (mid, err) = nearest(self.prec_with(o), &self.mid * &o.mid);
+        let (a, b) = (Mag::from_float(&self.mid), Mag::from_float(&o.mid));
+        let rad = a
+            .mul(&o.rad)
+            .add(&b.mul(&self.rad))
+            .add(&self.rad.mul(&o.rad))
+            .add(&err);
+        Ball::new(mid, rad)
+    }
+
+    /// The quotient; the whole line when the divisor may be 0.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let one = Ball::exact(Float::with_val(64, 1));
+    /// assert!(one.div(&Ball::pi(64)).contains(&(1 / Float::with_val(300, rug::float::Constant::Pi))));
+    /// assert!(!one.div(&Ball::exact(Float::with_val(64, 0))).is_finite());
+    /// ```
+    pub fn div(&self, o: &Ball) -> Ball {
+        let p = self.prec_with(o);
+        let b_lo = Mag::from_float_lower(&o.mid);
+        let gap = b_lo.sub_lower(&o.rad);
+        if gap.is_zero() {
+            return Ball::entire(p);
+        }
+        let (mid, err) = nearest(p, &self.mid / &o.mid);
+        let rad = if self.rad.is_zero() && o.rad.is_zero() {
+            err
+        } else {
+            let num = Mag::from_float(&self.mid)
+                .mul(&o.rad)
+                .add(&Mag::from_float(&o.mid).mul(&self.rad));
+            num.div(&b_lo.mul_lower(&gap)).add(&err)
+        };
+        Ball::new(mid, rad)
+    }
+
+    /// 1/x.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// assert_eq!(Ball::pi(64).recip().mid().to_f64(), std::f64::consts::FRAC_1_PI);
+    /// ```
+    pub fn recip(&self) -> Ball {
+        Ball::exact(Float::with_val(self.prec(), 1)).div(self)
+    }
+
+    /// √x, for x > 0 (or an exact x ≥ 0); the whole line if the ball reaches 0 or below.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let r = Ball::exact(Float::with_val(64, 2)).sqrt();
+    /// assert!(r.contains(&Float::with_val(300, 2).sqrt()));
+    /// ```
+    pub fn sqrt(&self) -> Ball {
+        let p = self.prec();
+        if self.mid < 0 || !self.is_finite() {
+            return Ball::entire(p);
+        }
+        let (mid, err) = nearest(p, self.mid.sqrt_ref());
+        if self.rad.is_zero() {
+            return Ball::new(mid, err);
+        }
+        let lower = Mag::from_float_lower(&self.mid).sub_lower(&self.rad);
+        if lower.is_zero() {
+            return Ball::entire(p);
+        }
+        // r/(√m + √(m − r)) ≤ r/(2√(m − r)).
+        let slope = self
+            .rad
+            .div(&lower.sqrt_lower().mul_lower(&Mag::from_u64(2)));
+        Ball::new(mid, slope.add(&err))
+    }
+
+    /// eˣ.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// assert!(Ball::ln2(64).exp().contains(&Float::with_val(64, 2)));
+    /// ```
+    pub fn exp(&self) -> Ball {
+        let p = self.prec();
+        if !self.is_finite() {
+            return Ball::entire(p);
+        }
+        let (mid, err) = nearest(p, self.mid.exp_ref());
+        // e^m (e^r − 1) with e^m ≤ |mid| + err.
+        let rad = Mag::from_float(&mid)
+            .add(&err)
+            .mul(&self.rad.expm1())
+            .add(&err);
+        Ball::new(mid, rad)
+    }
+
+    /// 2ˣ.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::{Float, Rational};
+    /// let x = Ball::rational(&Rational::from((-37, 2)), 64).exp2();
+    /// assert!(x.contains(&Float::with_val(300, Float::with_val(300, -18.5).exp2())));
+    /// ```
+    pub fn exp2(&self) -> Ball {
+        let p = self.prec();
+        if !self.is_finite() {
+            return Ball::entire(p);
+        }
+        let (mid, err) = nearest(p, self.mid.exp2_ref());
+        // 2^m (2^r − 1) = 2^m (e^(r ln 2) − 1), with ln 2 < 1.
+        let rad = Mag::from_float(&mid)
+            .add(&err)
+            .mul(&self.rad.expm1())
+            .add(&err);
+        Ball::new(mid, rad)
+    }
+
+    /// eˣ − 1 without the cancellation of computing eˣ first.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// assert!(Ball::ln2(64).expm1().contains(&Float::with_val(64, 1)));
+    /// ```
+    pub fn expm1(&self) -> Ball {
+        let p = self.prec();
+        if !self.is_finite() {
+            return Ball::entire(p);
+        }
+        let (mid, err) = nearest(p, self.mid.exp_m1_ref());
+        // |expm1(x) − expm1(m)| = e^m |e^(x−m) − 1| ≤ (1 + |mid| + err)(e^r − 1).
+        let rad = Mag::from_u64(1)
+            .add(&Mag::from_float(&mid))
+            .add(&err)
+            .mul(&self.rad.expm1())
+            .add(&err);
+        Ball::new(mid, rad)
+    }
+
+    /// ln x, for x > 0; the whole line if the ball reaches 0 or below.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let l = Ball::exact(Float::with_val(64, 2)).ln();
+    /// assert!(l.contains(&Float::with_val(300, rug::float::Constant::Log2)));
+    /// ```
+    pub fn ln(&self) -> Ball {
+        let p = self.prec();
+        if self.mid <= 0 || !self.is_finite() {
+            return Ball::entire(p);
+        }
+        let lower = Mag::from_float_lower(&self.mid).sub_lower(&self.rad);
+        if lower.is_zero() {
+            return Ball::entire(p);
+        }
+        let (mid, err) = nearest(p, self.mid.ln_ref());
+        Ball::new(mid, self.rad.div(&lower).add(&err))
+    }
+}
+
+impl From<Interval> for Ball {
+    fn from(i: Interval) -> Ball {
+        Ball::from_interval(&i)
+    }
+}
+
+impl From<Ball> for Interval {
+    fn from(b: Ball) -> Interval {
+        b.to_interval()
+    }
+}

@@ -1,0 +1,225 @@
+//! Midpoint–radius balls and their radius arithmetic, against exact rationals and evaluations at
+//! four times the precision: every bound keeps its direction, every ball holds every value its
+//! operation takes on its inputs' balls (not only at the midpoints), and the decimal decision
+//! from one conversion agrees with deciding both ends.
+
+use brdfnorm::numeric::ziv_rounding::Target;
+use brdfnorm::numeric::{Ball, Digits, Interval, Mag};
+use proptest::prelude::*;
+use rug::float::Round;
+use rug::{Float, Rational};
+
+fn q(x: &Float) -> Rational {
+    x.to_rational().expect("finite")
+}
+
+fn mag_q(m: Mag) -> Rational {
+    q(&m.to_float())
+}
+
+/// |m − x| ≤ r, decided exactly.
+fn holds(b: &Ball, x: &Rational) -> bool {
+    !b.is_finite() || Rational::from(&q(b.mid_ref()) - x).abs() <= mag_q(b.rad())
+}
+
+/// A positive Mag from a mantissa and an exponent (its exact value is what is tested).
+fn mag(m: u64, e: i64) -> Mag {
+    Mag::from_u64(m).mul(&Mag::pow2(e))
+}
+
+/// 1 + 2^(−28): the most an upward 30-bit rounding may add.
+fn slack() -> Rational {
+    Rational::from(1) + (Rational::from(1) >> 28u32)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4_000))]
+
+    /// add, mul, div round up and mul_lower, sub_lower round down, each by at most 2^(−28)
+    /// relative; the exact value is between.
+    #[test]
+    fn mag_operations_round_in_their_direction(
+        a in 1u64..u64::MAX, ea in -300i64..300, b in 1u64..u64::MAX, eb in -300i64..300,
+    ) {
+        let (ma, mb) = (mag(a, ea), mag(b, eb));
+        let (x, y) = (mag_q(ma), mag_q(mb));
+        let sum = Rational::from(&x + &y);
+        let s = mag_q(ma.add(&mb));
+        prop_assert!(sum <= s && s <= Rational::from(&sum * &slack()), "add");
+        let prod = Rational::from(&x * &y);
+        let m = mag_q(ma.mul(&mb));
+        prop_assert!(prod <= m && m <= Rational::from(&prod * &slack()), "mul");
+        prop_assert!(mag_q(ma.mul_lower(&mb)) <= prod, "mul_lower");
+        let quot = Rational::from(&x / &y);
+        let d = mag_q(ma.div(&mb));
+        prop_assert!(quot <= d && d <= Rational::from(&quot * &slack()), "div");
+        let diff = Rational::from(&x - &y);
+        let l = mag_q(ma.sub_lower(&mb));
+        if diff > 0 {
+            prop_assert!(l <= diff && Rational::from(&l * &slack()) >= diff, "sub_lower");
+        } else {
+            prop_assert!(l == 0, "sub_lower below 0");
+        }
+        prop_assert_eq!(ma < mb, x < y, "order");
+    }
+
+    /// from_float bounds |x| above and from_float_lower below; expm1 and sqrt_lower keep their
+    /// directions against MPFR at 256 bits.
+    #[test]
+    fn mag_conversions_and_functions_bound_the_value(
+        num in -1_000_000_000i64..1_000_000_000, den in 1i64..1_000_000_000, e in -200i32..200,
+    ) {
+        let x = Float::with_val(200, Rational::from((num, den))) << e;
+        let ax = q(&x).abs();
+        prop_assert!(mag_q(Mag::from_float(&x)) >= ax);
+        prop_assert!(mag_q(Mag::from_float_lower(&x)) <= ax);
+        let m = Mag::from_float(&x);
+        if m.bit_length().is_some_and(|b| b < 20) {
+            let exact = Float::with_val_round(256, m.to_float().exp_m1_ref(), Round::Down).0;
+            prop_assert!(m.expm1().to_float() >= exact, "expm1");
+        }
+        let r = m.sqrt_lower().to_float();
+        prop_assert!(Rational::from(&q(&r) * &q(&r)) <= mag_q(m), "sqrt_lower");
+    }
+}
+
+/// A ball about `x` at `p` bits with radius |x|·2^(−k) (or exactly x, for k = 0), and a point
+/// of it: the midpoint moved by t·r, t ∈ {−1, −½, 0, ½, 1} — an exact dyadic rational.
+fn ball_and_point(x: &Rational, p: u32, k: u32, t: i32) -> (Ball, Rational) {
+    let mid = Float::with_val(p, x);
+    let rad = if k == 0 {
+        Mag::ZERO
+    } else {
+        Mag::from_float(&mid).mul(&Mag::pow2(-i64::from(k)))
+    };
+    let point = q(&mid) + mag_q(rad) * Rational::from((t, 2));
+    (Ball::new(mid, rad), point)
+}
+
+fn rational() -> impl Strategy<Value = Rational> {
+    (-100_000i64..100_000, 1i64..10_000).prop_map(|(a, b)| Rational::from((a, b)))
+}
+
+/// The value of f at a rational point, enclosed at `p` bits by rounding down and up.
+fn ends_at(p: u32, x: &Rational, f: fn(&Float) -> (Float, Float)) -> (Rational, Rational) {
+    let (lo, hi) = f(&Float::with_val(p, x));
+    (q(&lo), q(&hi))
+}
+
+macro_rules! directed {
+    ($name:ident, $method:ident) => {
+        fn $name(x: &Float) -> (Float, Float) {
+            let p = x.prec();
+            (
+                Float::with_val_round(p, x.$method(), Round::Down).0,
+                Float::with_val_round(p, x.$method(), Round::Up).0,
+            )
+        }
+    };
+}
+directed!(sqrt_ends, sqrt_ref);
+directed!(exp_ends, exp_ref);
+directed!(exp2_ends, exp2_ref);
+directed!(expm1_ends, exp_m1_ref);
+directed!(ln_ends, ln_ref);
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4_000))]
+
+    /// +, −, ×, ÷ of balls with radii from half the value down to nothing: the result holds the
+    /// exact result at points of the inputs' balls, their ends included.
+    #[test]
+    fn arithmetic_holds_every_value_of_the_inputs(
+        x in rational(), y in rational(), p in 16u32..300, kx in 0u32..200, ky in 0u32..200,
+        tx in -2i32..=2, ty in -2i32..=2,
+    ) {
+        let (bx, px) = ball_and_point(&x, p, kx, tx);
+        let (by, py) = (ball_and_point(&y, p, ky, ty));
+        prop_assert!(holds(&bx.add(&by), &Rational::from(&px + &py)), "add");
+        prop_assert!(holds(&bx.sub(&by), &Rational::from(&px - &py)), "sub");
+        prop_assert!(holds(&bx.mul(&by), &Rational::from(&px * &py)), "mul");
+        prop_assert!(holds(&bx.mul_pow2(-7), &(px.clone() >> 7u32)), "mul_pow2");
+        if py != 0 {
+            prop_assert!(holds(&bx.div(&by), &Rational::from(&px / &py)), "div");
+        }
+    }
+
+    /// √, exp, 2ˣ, expm1 and ln: the result holds f at points of the input ball, f enclosed at
+    /// four times the precision plus 64 bits.
+    #[test]
+    fn functions_hold_every_value_of_the_input(
+        x in (-40_000i64..40_000, 1i64..1000), p in 16u32..300, k in 0u32..200, t in -2i32..=2,
+    ) {
+        let x = Rational::from(x);
+        let (b, point) = ball_and_point(&x, p, k, t);
+        let wide = 4 * p + 64;
+        let check = |name: &str, got: Ball, f: fn(&Float) -> (Float, Float)| {
+            let (lo, hi) = ends_at(wide, &point, f);
+            assert!(holds(&got, &lo) && holds(&got, &hi), "{name} of {b:?} at {point}: {got:?}");
+        };
+        if point > 0 {
+            check("sqrt", b.sqrt(), sqrt_ends);
+            check("ln", b.ln(), ln_ends);
+        }
+        if x.clone().abs() < 1000 {
+            check("exp", b.exp(), exp_ends);
+            check("exp2", b.exp2(), exp2_ends);
+            check("expm1", b.expm1(), expm1_ends);
+        }
+    }
+
+    /// The decision from one conversion of the midpoint never differs from deciding both ends
+    /// (at four times the precision, so that the ends themselves are exact): never a digit the
+    /// ball does not determine.
+    #[test]
+    fn the_ball_decision_agrees_with_both_ends(
+        x in rational(), p in 40u32..400, k in 20u32..400, d in 1u64..30,
+    ) {
+        prop_assume!(x != 0);
+        let (b, _) = ball_and_point(&x, p, k.min(p + 8), 0);
+        let (lo, hi) = b.ends(4 * p + 64);
+        let reference = Digits(d).decide(&Interval::from_ends(lo, hi));
+        let got = Digits(d).decide_ball(&b);
+        if let Some(g) = &got {
+            prop_assert_eq!(Some(g), reference.as_ref(), "{:?} to {} digits", b, d);
+        }
+    }
+}
+
+fn float(s: &str, p: u32) -> Float {
+    Float::with_val(p, Float::parse(s).unwrap())
+}
+
+#[test]
+fn a_ball_reaching_into_the_decade_below_is_undecided() {
+    // 1.0000000001 ± 6·10⁻⁷ holds 0.9999994 (6 digits: 0.999999) and 1.0000006 (1.00000): the
+    // boundary below 1 is 0.9999995, ten times nearer than a boundary of the decade above 1.
+    let b = Ball::new(float("1.0000000001", 200), Mag::from_float(&float("6e-7", 64)));
+    assert_eq!(Digits(6).decide_ball(&b), None);
+    // Within 4·10⁻⁷ it stays above 0.9999995 and below 1.000005: decided.
+    let b = Ball::new(float("1.0000000001", 200), Mag::from_float(&float("4e-7", 64)));
+    assert_eq!(Digits(6).decide_ball(&b).unwrap().to_string(), "1.00000");
+}
+
+#[test]
+fn a_ball_across_a_midpoint_is_undecided_and_one_beside_it_is_decided() {
+    // 0.1235 is the midpoint between 0.123 and 0.124 at 3 digits.
+    let near = Ball::new(float("0.12350001", 200), Mag::from_float(&float("2e-8", 64)));
+    assert_eq!(Digits(3).decide_ball(&near), None);
+    let beside = Ball::new(float("0.12350001", 200), Mag::from_float(&float("5e-9", 64)));
+    assert_eq!(Digits(3).decide_ball(&beside).unwrap().to_string(), "0.124");
+}
+
+#[test]
+fn a_carry_through_nines_moves_to_the_next_decade() {
+    let b = Ball::new(float("0.99996", 200), Mag::from_float(&float("1e-9", 64)));
+    let d = Digits(4).decide_ball(&b).unwrap();
+    assert_eq!((d.digits.as_str(), d.exp, d.to_string()), ("1000", 1, "1.000".to_string()));
+}
+
+#[test]
+fn pi_decides_to_its_published_digits() {
+    // 3.14159265358979323846264338327950288…
+    let d = Digits(30).decide_ball(&Ball::pi(200)).unwrap();
+    assert_eq!(d.to_string(), "3.14159265358979323846264338328");
+}
