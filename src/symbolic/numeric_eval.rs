@@ -97,35 +97,72 @@ fn bound_float(b: Bound, prec: u32) -> Float {
 
 /// f(x) at real n, directly from the atoms (cos, sin and powers in MPFR).
 fn eval_integrand(f: &Integrand, x: &Float, n: &Rational, prec: u32) -> Float {
-    let mut acc = Float::with_val(prec, 0);
-    for (p, c) in f.terms() {
-        let Some(mut v) = c.eval_float(n, prec) else {
-            return Float::with_val(prec, f64::NAN);
-        };
-        for (a, e) in p {
-            let base = match a {
-                Atom::Cos => Float::with_val(prec, x.cos_ref()),
-                Atom::Sin => Float::with_val(prec, x.sin_ref()),
-                Atom::CosHalf => Float::with_val(prec, Float::with_val(prec, x / 2u32).cos_ref()),
-                Atom::HalfOnePlusCos => (Float::with_val(prec, x.cos_ref()) + 1u32) / 2u32,
-                Atom::T => x.clone(),
-                Atom::HalfOnePlusT => Float::with_val(prec, x + 1u32) / 2u32,
-            };
-            let ev = Float::with_val(prec, e.eval(n));
-            let base = base.max(&Float::with_val(prec, 0));
-            v *= if base.is_zero() {
-                if ev.is_zero() {
-                    Float::with_val(prec, 1)
-                } else {
-                    base
-                }
-            } else {
-                base.pow(&ev)
-            };
-        }
-        acc += v;
+    match AtN::new(f, n, prec) {
+        Some(g) => g.at(x),
+        None => Float::with_val(prec, f64::NAN),
     }
-    acc
+}
+
+/// An integrand with n fixed: each term's coefficient and exponents evaluated once, so that a
+/// quadrature's hundreds of nodes pay only for the powers of cos, sin and t (the coefficients
+/// are rational functions of n times π and 2^(an+b): most of the work, and the same at every
+/// node).
+struct AtN {
+    prec: u32,
+    terms: Vec<(Float, Vec<(Atom, Float)>)>,
+}
+
+impl AtN {
+    /// `None` where a coefficient has a pole at n.
+    fn new(f: &Integrand, n: &Rational, prec: u32) -> Option<AtN> {
+        let mut terms = Vec::new();
+        for (p, c) in f.terms() {
+            let v = c.eval_float(n, prec)?;
+            let pows = p
+                .iter()
+                .map(|(a, e)| (*a, Float::with_val(prec, e.eval(n))))
+                .collect();
+            terms.push((v, pows));
+        }
+        Some(AtN { prec, terms })
+    }
+
+    fn at(&self, x: &Float) -> Float {
+        let prec = self.prec;
+        let cos = std::cell::OnceCell::new();
+        let cos = || {
+            cos.get_or_init(|| Float::with_val(prec, x.cos_ref()))
+                .clone()
+        };
+        let mut acc = Float::with_val(prec, 0);
+        for (c, pows) in &self.terms {
+            let mut v = c.clone();
+            for (a, ev) in pows {
+                let base = match a {
+                    Atom::Cos => cos(),
+                    Atom::Sin => Float::with_val(prec, x.sin_ref()),
+                    Atom::CosHalf => {
+                        Float::with_val(prec, Float::with_val(prec, x / 2u32).cos_ref())
+                    }
+                    Atom::HalfOnePlusCos => (cos() + 1u32) / 2u32,
+                    Atom::T => x.clone(),
+                    Atom::HalfOnePlusT => Float::with_val(prec, x + 1u32) / 2u32,
+                };
+                let base = base.max(&Float::with_val(prec, 0));
+                v *= if base.is_zero() {
+                    if ev.is_zero() {
+                        Float::with_val(prec, 1)
+                    } else {
+                        base
+                    }
+                } else {
+                    base.pow(ev)
+                };
+            }
+            acc += v;
+        }
+        acc
+    }
 }
 
 fn integral_numeric(
@@ -141,7 +178,11 @@ fn integral_numeric(
         return Ok(eval_integrand(f, &Float::with_val(prec, 0), n, prec) * width);
     }
     let (a, b) = (bound_float(lo, prec), bound_float(hi, prec));
-    let g = |x: &Float| eval_integrand(f, x, n, prec);
+    let at_n = AtN::new(f, n, prec);
+    let g = |x: &Float| match &at_n {
+        Some(g) => g.at(x),
+        None => Float::with_val(prec, f64::NAN),
+    };
     integrate(&g, &a, &b, prec, prec.saturating_sub(24), None).map_err(|source| {
         NotApplicable::NotConverged {
             n: n.to_string(),
