@@ -8,6 +8,12 @@ runs on one machine, each Arb run in a fresh process so that its π cache starts
     python3 benches/pi_vs_arb.py          # D ∈ {10³, 10⁴, 10⁵, 10⁶}, 3 rounds
 
 Prints one row per D: best time of each, the ratio brdfnorm / Arb, and whether the digits agree.
+
+    PREVIOUS=/path/to/an/older/brdfnorm python3 benches/pi_vs_arb.py
+
+adds a second table, this build against that one in alternating runs: F(1001) to 10⁵ and 10⁶
+digits, `verify --n 0..=10000 --digits 100` and `derive blinn-phong-brdf`, each whole process,
+with the ratio new / previous and whether the outputs agree (verify's timing line aside).
 """
 import os, subprocess, sys, time
 
@@ -54,6 +60,39 @@ def same_digits(a, b, d):
     return digits(a)[: d - 1] == digits(b)[: d - 1]
 
 
+def timed(cmd):
+    t0 = time.perf_counter()
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    return time.perf_counter() - t0, out
+
+
+def comparable(out):
+    # verify prints its own run time last: everything before it must agree.
+    return out.rsplit(" in ", 1)[0] if out.startswith("all ") else out
+
+
+def against_previous(prev):
+    rows = [
+        ("F(1001), 10⁵ digits", ["factor", "blinn-phong-brdf", "--n", "1001", "--digits", "100000"]),
+        ("F(1001), 10⁶ digits", ["factor", "blinn-phong-brdf", "--n", "1001", "--digits", "1000000"]),
+        ("verify --n 0..=10000 --digits 100", ["verify", "--n", "0..=10000", "--digits", "100"]),
+        ("derive blinn-phong-brdf", ["derive", "blinn-phong-brdf"]),
+    ]
+    print()
+    print("| command | this build (s) | previous build (s) | ratio | outputs agree |")
+    print("|---|---|---|---|---|")
+    for name, args in rows:
+        best_n, best_p, agree = float("inf"), float("inf"), True
+        for _ in range(ROUNDS):
+            t, a = timed([BIN] + args)
+            best_n = min(best_n, t)
+            t, b = timed([prev] + args)
+            best_p = min(best_p, t)
+            agree = agree and comparable(a) == comparable(b)
+        print(f"| {name} | {best_n:.4f} | {best_p:.4f} | {best_n / best_p:.2f} | {agree} |",
+              flush=True)
+
+
 def main():
     print("| D | brdfnorm, whole process (s) | Arb in-process (s) | ratio | digits agree |")
     print("|---|---|---|---|---|")
@@ -70,3 +109,5 @@ def main():
 
 if __name__ == "__main__":
     main()
+    if os.environ.get("PREVIOUS"):
+        against_previous(os.environ["PREVIOUS"])

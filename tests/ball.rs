@@ -194,19 +194,31 @@ fn float(s: &str, p: u32) -> Float {
 fn a_ball_reaching_into_the_decade_below_is_undecided() {
     // 1.0000000001 ± 6·10⁻⁷ holds 0.9999994 (6 digits: 0.999999) and 1.0000006 (1.00000): the
     // boundary below 1 is 0.9999995, ten times nearer than a boundary of the decade above 1.
-    let b = Ball::new(float("1.0000000001", 200), Mag::from_float(&float("6e-7", 64)));
+    let b = Ball::new(
+        float("1.0000000001", 200),
+        Mag::from_float(&float("6e-7", 64)),
+    );
     assert_eq!(Digits(6).decide_ball(&b), None);
     // Within 4·10⁻⁷ it stays above 0.9999995 and below 1.000005: decided.
-    let b = Ball::new(float("1.0000000001", 200), Mag::from_float(&float("4e-7", 64)));
+    let b = Ball::new(
+        float("1.0000000001", 200),
+        Mag::from_float(&float("4e-7", 64)),
+    );
     assert_eq!(Digits(6).decide_ball(&b).unwrap().to_string(), "1.00000");
 }
 
 #[test]
 fn a_ball_across_a_midpoint_is_undecided_and_one_beside_it_is_decided() {
     // 0.1235 is the midpoint between 0.123 and 0.124 at 3 digits.
-    let near = Ball::new(float("0.12350001", 200), Mag::from_float(&float("2e-8", 64)));
+    let near = Ball::new(
+        float("0.12350001", 200),
+        Mag::from_float(&float("2e-8", 64)),
+    );
     assert_eq!(Digits(3).decide_ball(&near), None);
-    let beside = Ball::new(float("0.12350001", 200), Mag::from_float(&float("5e-9", 64)));
+    let beside = Ball::new(
+        float("0.12350001", 200),
+        Mag::from_float(&float("5e-9", 64)),
+    );
     assert_eq!(Digits(3).decide_ball(&beside).unwrap().to_string(), "0.124");
 }
 
@@ -214,7 +226,10 @@ fn a_ball_across_a_midpoint_is_undecided_and_one_beside_it_is_decided() {
 fn a_carry_through_nines_moves_to_the_next_decade() {
     let b = Ball::new(float("0.99996", 200), Mag::from_float(&float("1e-9", 64)));
     let d = Digits(4).decide_ball(&b).unwrap();
-    assert_eq!((d.digits.as_str(), d.exp, d.to_string()), ("1000", 1, "1.000".to_string()));
+    assert_eq!(
+        (d.digits.as_str(), d.exp, d.to_string()),
+        ("1000", 1, "1.000".to_string())
+    );
 }
 
 #[test]
