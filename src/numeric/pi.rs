@@ -62,7 +62,24 @@ fn split(a: u64, b: u64, need_p: bool) -> Split {
     } else {
         (split(a, m, true), split(m, b, need_p))
     };
-    // T = T₁Q₂ + P₁T₂.
+    // T = T₁Q₂ + P₁T₂. In the top splits the three or four products are the largest of the
+    // whole series, and they are independent: two at a time, one per core.
+    if b - a > PARALLEL_TERMS {
+        let ((t1, t2), (q, p)) = rayon::join(
+            || rayon::join(|| Integer::from(&l.t * &r.q), || Integer::from(&l.p * &r.t)),
+            || {
+                rayon::join(
+                    || Integer::from(&l.q * &r.q),
+                    || need_p.then(|| Integer::from(&l.p * &r.p)),
+                )
+            },
+        );
+        return Split {
+            p: p.unwrap_or_default(),
+            q,
+            t: t1 + t2,
+        };
+    }
     let t = Integer::from(&l.t * &r.q) + Integer::from(&l.p * &r.t);
     Split {
         p: if need_p { l.p * r.p } else { Integer::new() },
@@ -77,8 +94,11 @@ fn split(a: u64, b: u64, need_p: bool) -> Split {
 /// of π at `wp` bits.
 fn series(wp: u32) -> Float {
     let terms = u64::from(wp) / 47 + 2;
-    let s = split(0, terms, false);
-    let root = Float::with_val(wp, 10_005u32).sqrt();
+    // √10005 does not depend on the series: computed alongside it.
+    let (s, root) = rayon::join(
+        || split(0, terms, false),
+        || Float::with_val(wp, 10_005u32).sqrt(),
+    );
     let num = root * 426_880u32 * Float::with_val(wp, &s.q);
     num / Float::with_val(wp, &s.t)
 }
