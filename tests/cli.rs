@@ -932,3 +932,28 @@ fn check_writes_a_certificate_per_file_that_certify_accepts() {
     );
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "x");
 }
+
+#[test]
+fn the_f64_studies_say_what_their_figures_are() {
+    // approx, both forms, text and JSON: estimates, with how they were obtained.
+    let o = brdfnorm(&["approx", "blinn-phong-brdf"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // The note is wrapped for the terminal: compare with its words rejoined.
+    let flat = |s: String| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let out = flat(stdout(&o));
+    assert!(out.contains("figures: F(n) (enclosed at 200 bits)"), "{out}");
+    assert!(out.contains("golden-section estimate"), "{out}");
+    let o = brdfnorm(&["approx", "phong", "--n", "3"]);
+    assert!(flat(stdout(&o)).contains("not a correctly rounded value"));
+    let o = brdfnorm(&["approx", "phong", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v[0]["figures"].as_str().unwrap().contains("estimate"));
+    // stability: measurements against a 160-bit enclosure, not bounds.
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().to_str().unwrap();
+    let o = brdfnorm(&["stability", "--lobe", "phong", "--out", out_dir]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = flat(stdout(&o));
+    assert!(out.contains("figures: errors measured in ulps"), "{out}");
+    assert!(out.contains("not bounds between them"), "{out}");
+}

@@ -197,11 +197,7 @@ fn bench(r: req::Bench) -> Result<u8> {
     print_out(&if r.json {
         report::json_pretty(&points)
     } else {
-        format!(
-            "{} points written to {} (points.csv, points.json, charts)\n",
-            points.len(),
-            r.out.display()
-        )
+        studies::bench_text(points.len(), &r.out)
     })?;
     Ok(0)
 }

@@ -308,7 +308,38 @@ pub fn approximations_text(analyses: &[Analysis]) -> String {
         }
         s.push('\n');
     }
+    if let Some(an) = analyses.first() {
+        s.push_str(&wrap_note(an.figures));
+    }
     s
+}
+
+/// "figures: …" wrapped at 100 columns: what a study's numbers are and how far they hold.
+pub fn wrap_note(figures: &str) -> String {
+    let mut out = String::new();
+    let mut line = String::from("figures:");
+    for w in figures.split_whitespace() {
+        if line.chars().count() + 1 + w.chars().count() > 100 {
+            out.push_str(&line);
+            out.push('\n');
+            line = String::from("  ");
+        } else {
+            line.push(' ');
+        }
+        line.push_str(w);
+    }
+    out.push_str(&line);
+    out.push('\n');
+    out
+}
+
+/// `bench`'s summary on the terminal: where the points went, and what they are.
+pub fn bench_text(points: usize, out: &std::path::Path) -> String {
+    format!(
+        "{points} points written to {} (points.csv, points.json, charts)\n{}",
+        out.display(),
+        wrap_note(crate::study::speed_accuracy::FIGURES)
+    )
 }
 
 /// The samples as CSV.
@@ -343,6 +374,7 @@ pub fn stability_text(rows: &[Row]) -> String {
          value\n(f64 methods: ulps of f64). \"Fails\" = loses more than half the format's digits \
          (> 2^12 ulps in f32, > 2^26.5 in f64).\n",
     );
+    s.push_str(&wrap_note(crate::study::stability::FIGURES));
     let mut lobes: Vec<Lobe> = rows.iter().map(|r| r.lobe).collect();
     lobes.dedup();
     for lobe in lobes {
@@ -525,6 +557,7 @@ pub fn errors_at_text(lobe: Lobe, rows: &[crate::study::approximations::ErrorAt]
             r.n, r.formula, r.exact, r.approx
         );
     }
+    s.push_str(&wrap_note(crate::study::approximations::FIGURES));
     s
 }
 

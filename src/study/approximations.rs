@@ -22,6 +22,14 @@ use crate::lobe::float::factor_approx;
 
 const P: u32 = 200;
 
+/// What the figures of [`analyze`] and [`errors_at`] are, and how far they hold.
+pub const FIGURES: &str = "F(n) (enclosed at 200 bits) and A(n) (evaluated at 200 bits) are shown \
+    rounded to 10 digits; r(n) = A(n)/F(n) − 1 from the same values, printed from its f64 rounding: the digits shown are r's own to within one unit \
+    in the last place (an estimate of r to those digits, not a correctly rounded value). Where \
+    an extreme lies is a golden-section estimate to 10 digits inside the best bracket of a \
+    1 101-point scan of n (0 to 40 in steps of 1/20, then 300 log-spaced points to 10⁶): \
+    r is taken to have one extreme in that bracket, which the scan shows but does not prove.";
+
 /// |r| below this is the 200-bit evaluation's rounding, not an error of the approximation.
 pub const EXACT_BELOW: f64 = 1e-55;
 
@@ -192,6 +200,8 @@ pub struct Analysis {
     pub exact_at: Vec<f64>,
     /// r at n = 0, 1, 2, 4, …, 1024 (from the approximation's first n).
     pub table: Vec<Entry>,
+    /// What these numbers are ([`FIGURES`]).
+    pub figures: &'static str,
 }
 
 fn rel(a: &Approximation, n: &Float) -> Result<Float> {
@@ -338,6 +348,7 @@ pub fn analyze(a: &Approximation) -> Result<Analysis> {
         under: extreme(-1)?,
         exact_at,
         table,
+        figures: FIGURES,
     })
 }
 

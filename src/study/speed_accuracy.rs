@@ -111,6 +111,13 @@ impl std::str::FromStr for Method {
     }
 }
 
+/// What the figures of a run are, and how far they hold.
+pub const FIGURES: &str = "seconds: the best of the repeats' wall-clock times on this machine \
+    (measurements, as noisy as the machine); correct digits: −log₁₀ of the relative error \
+    against J(n) from its exact value evaluated at D + 30 digits (measurements, exact to well \
+    below 0.01 digit); claimed digits: each rule's own error claim, labelled bound (a proof) or \
+    estimate (an extrapolation) in the claim column.";
+
 /// One measured point.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Point {

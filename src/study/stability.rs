@@ -12,6 +12,12 @@ use crate::lobe::forms::Form;
 use crate::numeric::binary::Binary;
 use crate::study::speed_accuracy::{Method, f64_integrand_real, run_f64};
 
+/// What the figures of the map are, and how far they hold.
+pub const FIGURES: &str = "errors measured in ulps of each format against F(n) enclosed at 160 \
+    bits (its radius below 2^(−130)·F at every n of the sweep), so each figure is the sampled \
+    result's error to within 10⁻²⁰ ulp: measurements at the sampled n, not bounds between them \
+    (a method may do worse between two samples).";
+
 /// What produced a value: an evaluation form in a binary format, or an f64 numeric method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -238,6 +244,8 @@ pub struct Row {
     pub worst_n: f64,
     /// Runs that lose more than half the format's digits.
     pub failures: Vec<Failure>,
+    /// What these numbers are ([`FIGURES`]).
+    pub figures: &'static str,
 }
 
 /// What a row computes: a form's formula, or the rung of a method.
@@ -368,6 +376,7 @@ pub fn summarize(samples: &[Sample]) -> Vec<Row> {
                 worst_ulps,
                 worst_n,
                 failures,
+                figures: FIGURES,
             }
         })
         .collect()
