@@ -21,17 +21,31 @@ pub enum Quantity {
 /// Runs `f` on the exact E(k) or F(k) — the closed form of docs/math.md, exactly: `derive` proves it equal
 /// to the derived one for every n and `verify` checks both against direct integration;
 /// re-deriving it here would cost each process ≈ 8 ms, most of a 10⁵-digit answer.
+///
+/// F is the exact inverse (a + b√2 over π, one division at working precision) while E's numbers
+/// are short next to the working precision `prec`; once they are longer — thousands of bits at
+/// large n and a hundred digits — the exact inverse costs more in gcds than 1/E costs in one
+/// more division, and F is enclosed as 1/E.
 fn with_exact<T>(
     lobe: Lobe,
     quantity: Quantity,
     k: i64,
+    prec: u32,
     f: impl FnOnce(ExactValue<'_, Rational>) -> Result<T>,
 ) -> Result<T> {
     let e = super::closed::energy::<Rational>(lobe, k)?;
     match quantity {
         Quantity::Energy => f(ExactValue::Energy(&e)),
+        Quantity::Factor if exact_bits(&e) > u64::from(prec) => f(ExactValue::FactorOf(&e)),
         Quantity::Factor => f(ExactValue::Factor(&e.factor())),
     }
+}
+
+/// The bits of E/π's exact numbers: numerators and denominators of its rational parts.
+fn exact_bits(e: &super::Energy<Rational>) -> u64 {
+    let q = |r: &Rational| u64::from(r.numer().significant_bits() + r.denom().significant_bits());
+    let x = |v: &crate::exact::QSqrt2<Rational>| q(v.a()) + q(v.b());
+    x(e.over_pi.alg()) + x(e.over_pi.ln2_part())
 }
 
 /// E(n) or F(n) correctly rounded to `digits` significant digits.
@@ -51,7 +65,8 @@ fn with_exact<T>(
 pub fn digits(lobe: Lobe, quantity: Quantity, n: &Exponent, digits: u64) -> Result<Decimal> {
     crate::numeric::precision::check_digits(digits)?;
     if let Ok(k) = n.exact_integer() {
-        return with_exact(lobe, quantity, k, |v| {
+        let prec = crate::numeric::precision::initial_precision(digits, 0);
+        return with_exact(lobe, quantity, k, prec, |v| {
             round_to_digits(digits, 0, |p| Ok(exact_approx(v, p)))
         });
     }
@@ -92,7 +107,7 @@ pub fn binary(
     if let Ok(k) = n.exact_integer()
         && k.unsigned_abs() <= EXACT_BINARY_LIMIT
     {
-        return with_exact(lobe, quantity, k, |v| {
+        return with_exact(lobe, quantity, k, u32::MAX, |v| {
             crate::numeric::binary::round_binary(target, |p| Ok(exact_approx(v, p)))
         });
     }
