@@ -194,7 +194,10 @@ impl Closed {
     /// assert!(c.is_one());
     /// ```
     pub fn is_one(&self) -> bool {
-        *self == Closed::int(1)
+        // Compared with one shared 1: building Closed::int(1) normalizes a rational function
+        // (a polynomial gcd), and this test runs on every exact evaluation.
+        static ONE: std::sync::OnceLock<Closed> = std::sync::OnceLock::new();
+        self == ONE.get_or_init(|| Closed::int(1))
     }
     /// The rational function, if the value has no π and no power of two.
     ///
