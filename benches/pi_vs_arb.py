@@ -13,9 +13,9 @@ Prints one row per D: best time of each, the ratio brdfnorm / Arb, and whether t
 
 adds a second table, this build against that one in alternating runs: F(1001) to 10⁵ and 10⁶
 digits, `verify --n 0..=10000 --digits 100` and `derive blinn-phong-brdf`, each whole process,
-with the ratio new / previous and whether the outputs agree (verify's timing line aside).
+with the ratio new / previous and whether the outputs agree (verify's own timings aside).
 """
-import os, subprocess, sys, time
+import os, re, subprocess, sys, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "target", "release", "brdfnorm")
@@ -67,8 +67,8 @@ def timed(cmd):
 
 
 def comparable(out):
-    # verify prints its own run time last: everything before it must agree.
-    return out.rsplit(" in ", 1)[0] if out.startswith("all ") else out
+    # verify prints its own timings (per lobe and in total): everything else must agree.
+    return re.sub(r"[0-9]+\.[0-9]+ s\b", "… s", out)
 
 
 def against_previous(prev):
