@@ -134,7 +134,7 @@ proptest! {
         tx in -2i32..=2, ty in -2i32..=2,
     ) {
         let (bx, px) = ball_and_point(&x, p, kx, tx);
-        let (by, py) = (ball_and_point(&y, p, ky, ty));
+        let (by, py) = ball_and_point(&y, p, ky, ty);
         prop_assert!(holds(&bx.add(&by), &Rational::from(&px + &py)), "add");
         prop_assert!(holds(&bx.sub(&by), &Rational::from(&px - &py)), "sub");
         prop_assert!(holds(&bx.mul(&by), &Rational::from(&px * &py)), "mul");

@@ -941,7 +941,10 @@ fn the_f64_studies_say_what_their_figures_are() {
     // The note is wrapped for the terminal: compare with its words rejoined.
     let flat = |s: String| s.split_whitespace().collect::<Vec<_>>().join(" ");
     let out = flat(stdout(&o));
-    assert!(out.contains("figures: F(n) (enclosed at 200 bits)"), "{out}");
+    assert!(
+        out.contains("figures: F(n) (enclosed at 200 bits)"),
+        "{out}"
+    );
     assert!(out.contains("golden-section estimate"), "{out}");
     let o = brdfnorm(&["approx", "phong", "--n", "3"]);
     assert!(flat(stdout(&o)).contains("not a correctly rounded value"));

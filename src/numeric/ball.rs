@@ -442,17 +442,8 @@ impl Ball {
     /// assert!(Ball::ln2(64).exp().contains(&Float::with_val(64, 2)));
     /// ```
     pub fn exp(&self) -> Ball {
-        let p = self.prec();
-        if !self.is_finite() {
-            return Ball::entire(p);
-        }
-        let (mid, err) = nearest(p, self.mid.exp_ref());
-        // e^m (e^r − 1) with e^m ≤ |mid| + err.
-        let rad = Mag::from_float(&mid)
-            .add(&err)
-            .mul(&self.rad.expm1())
-            .add(&err);
-        Ball::new(mid, rad)
+        // e^m (e^r − 1), with e^m ≤ |mid| + err.
+        self.growing(nearest(self.prec(), self.mid.exp_ref()), false)
     }
 
     /// 2ˣ.
@@ -464,17 +455,8 @@ impl Ball {
     /// assert!(x.contains(&Float::with_val(300, Float::with_val(300, -18.5).exp2())));
     /// ```
     pub fn exp2(&self) -> Ball {
-        let p = self.prec();
-        if !self.is_finite() {
-            return Ball::entire(p);
-        }
-        let (mid, err) = nearest(p, self.mid.exp2_ref());
-        // 2^m (2^r − 1) = 2^m (e^(r ln 2) − 1), with ln 2 < 1.
-        let rad = Mag::from_float(&mid)
-            .add(&err)
-            .mul(&self.rad.expm1())
-            .add(&err);
-        Ball::new(mid, rad)
+        // 2^m (2^r − 1) ≤ 2^m (e^r − 1), since ln 2 < 1.
+        self.growing(nearest(self.prec(), self.mid.exp2_ref()), false)
     }
 
     /// eˣ − 1 without the cancellation of computing eˣ first.
@@ -485,17 +467,24 @@ impl Ball {
     /// assert!(Ball::ln2(64).expm1().contains(&Float::with_val(64, 1)));
     /// ```
     pub fn expm1(&self) -> Ball {
-        let p = self.prec();
+        // |expm1(x) − expm1(m)| = e^m |e^(x−m) − 1|, with e^m = 1 + expm1(m) ≤ 1 + |mid| + err.
+        self.growing(nearest(self.prec(), self.mid.exp_m1_ref()), true)
+    }
+
+    /// The ball of f(m ± r) for f = exp, 2ˣ or expm1, from f(m) rounded to nearest with its error:
+    /// |f(x) − f(m)| ≤ e^m (e^r − 1) on the ball, with e^m bounded by |f(m)| + err (plus 1 for
+    /// expm1, `plus_one`).
+    fn growing(&self, (mid, err): (Float, Mag), plus_one: bool) -> Ball {
         if !self.is_finite() {
-            return Ball::entire(p);
+            return Ball::entire(self.prec());
         }
-        let (mid, err) = nearest(p, self.mid.exp_m1_ref());
-        // |expm1(x) − expm1(m)| = e^m |e^(x−m) − 1| ≤ (1 + |mid| + err)(e^r − 1).
-        let rad = Mag::from_u64(1)
-            .add(&Mag::from_float(&mid))
-            .add(&err)
-            .mul(&self.rad.expm1())
-            .add(&err);
+        let base = if plus_one {
+            Mag::from_u64(1)
+        } else {
+            Mag::ZERO
+        };
+        let e_m = base.add(&Mag::from_float(&mid)).add(&err);
+        let rad = e_m.mul(&self.rad.expm1()).add(&err);
         Ball::new(mid, rad)
     }
 
