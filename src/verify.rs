@@ -311,7 +311,8 @@ fn check_one(
     // enclosed and rounded (F as 1/E: the exact inverse of a + b√2 with thousands of bits would
     // cost more than all the rest). Held to it:
     // - the digits `factor` prints (lobe::digits: the closed form of docs/math.md, exactly, and
-    //   F as its exact inverse) — direct integration shares no formula with it;
+    //   F as its exact inverse, or as 1/E once E's numbers outgrow the working precision) —
+    //   direct integration shares no formula with it;
     // - the real-n evaluation of lobe/float.rs at this n (2^(−n/2) by exp2, the 0/0 points by
     //   expm1), which shares no code with the exact values' evaluation but the ball type;
     // - route (a)'s digits, when route (a) differs from (b) (equal exact values give equal digits).

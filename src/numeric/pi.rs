@@ -57,35 +57,42 @@ fn split(a: u64, b: u64, need_p: bool) -> Split {
         return Split { p, q, t };
     }
     let m = (a + b) / 2;
-    let (l, r) = if b - a > PARALLEL_TERMS {
-        rayon::join(|| split(a, m, true), || split(m, b, need_p))
-    } else {
-        (split(a, m, true), split(m, b, need_p))
-    };
-    // T = T₁Q₂ + P₁T₂. In the top splits the three or four products are the largest of the
-    // whole series, and they are independent: two at a time, one per core.
-    if b - a > PARALLEL_TERMS {
-        let ((t1, t2), (q, p)) = rayon::join(
-            || rayon::join(|| Integer::from(&l.t * &r.q), || Integer::from(&l.p * &r.t)),
-            || {
-                rayon::join(
-                    || Integer::from(&l.q * &r.q),
-                    || need_p.then(|| Integer::from(&l.p * &r.p)),
-                )
-            },
-        );
-        return Split {
-            p: p.unwrap_or_default(),
-            q,
-            t: t1 + t2,
-        };
-    }
-    let t = Integer::from(&l.t * &r.q) + Integer::from(&l.p * &r.t);
+    // Long splits run their halves, and then their three or four products (the largest of the
+    // whole series, and independent), two at a time, one per core.
+    let par = b - a > PARALLEL_TERMS;
+    let (l, r) = both(par, || split(a, m, true), || split(m, b, need_p));
+    // T = T₁Q₂ + P₁T₂.
+    let ((t1, t2), (q, p)) = both(
+        par,
+        || {
+            both(
+                par,
+                || Integer::from(&l.t * &r.q),
+                || Integer::from(&l.p * &r.t),
+            )
+        },
+        || {
+            both(
+                par,
+                || Integer::from(&l.q * &r.q),
+                || need_p.then(|| Integer::from(&l.p * &r.p)),
+            )
+        },
+    );
     Split {
-        p: if need_p { l.p * r.p } else { Integer::new() },
-        q: l.q * r.q,
-        t,
+        p: p.unwrap_or_default(),
+        q,
+        t: t1 + t2,
     }
+}
+
+/// (f(), g()): in parallel when `par`, else one after the other.
+fn both<A: Send, B: Send>(
+    par: bool,
+    f: impl FnOnce() -> A + Send,
+    g: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    if par { rayon::join(f, g) } else { (f(), g()) }
 }
 
 /// π at `wp` bits from N terms, with an error below 8 ulps: the series' tail is below 2^(−wp−8)

@@ -97,10 +97,12 @@ fn bound_float(b: Bound, prec: u32) -> Float {
 
 /// f(x) at real n, directly from the atoms (cos, sin and powers in MPFR).
 fn eval_integrand(f: &Integrand, x: &Float, n: &Rational, prec: u32) -> Float {
-    match AtN::new(f, n, prec) {
-        Some(g) => g.at(x),
-        None => Float::with_val(prec, f64::NAN),
-    }
+    at_or_nan(AtN::new(f, n, prec).as_ref(), x, prec)
+}
+
+/// f(x) from the integrand at n, NaN where a coefficient has a pole at n.
+fn at_or_nan(g: Option<&AtN>, x: &Float, prec: u32) -> Float {
+    g.map_or_else(|| Float::with_val(prec, f64::NAN), |g| g.at(x))
 }
 
 /// An integrand with n fixed: each term's coefficient and exponents evaluated once, so that a
@@ -179,10 +181,7 @@ fn integral_numeric(
     }
     let (a, b) = (bound_float(lo, prec), bound_float(hi, prec));
     let at_n = AtN::new(f, n, prec);
-    let g = |x: &Float| match &at_n {
-        Some(g) => g.at(x),
-        None => Float::with_val(prec, f64::NAN),
-    };
+    let g = |x: &Float| at_or_nan(at_n.as_ref(), x, prec);
     integrate(&g, &a, &b, prec, prec.saturating_sub(24), None).map_err(|source| {
         NotApplicable::NotConverged {
             n: n.to_string(),
