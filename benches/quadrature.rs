@@ -1,23 +1,24 @@
 //! The issue-5 targets, side by side in one run, nodes included (every iteration drops the node
 //! caches): J(n) = ∫₀¹ ((1+t)/2)^(n/2)·t dt to 1000 digits at n = 1000 (exact-degree
-//! Gauss–Legendre, 251 nodes) and n = 10⁴ (Gauss–Laguerre after the peak map, 128 nodes), and 100
+//! Gauss–Legendre, 251 nodes, enclosed, on balls) and n = 10⁴ (Gauss–Laguerre after the peak map, 128 nodes), and 100
 //! digits at n = 10⁴. Tanh–sinh takes seconds here with its nodes and is left to `brdfnorm bench`;
 //! `benches/quadrature_vs_arb.py` times Arb and mpmath on the same integrals.
 
 use brdfnorm::lobe::Lobe;
+use brdfnorm::numeric::Ball;
 use brdfnorm::numeric::quadrature::{clear_node_caches, gauss_legendre_poly_mp};
 use brdfnorm::study::speed_accuracy::peak_laguerre;
 use criterion::{Criterion, criterion_group, criterion_main};
 use rug::Float;
-use rug::ops::Pow;
 
 const P1000: u32 = 3400; // 1000 digits and 20 guard digits
 const P100: u32 = 400;
 
-fn j_t(n: u32) -> impl Fn(&Float) -> Float + Sync {
-    move |t: &Float| {
-        let p = t.prec();
-        Float::with_val(p, Float::with_val(p, t + 1u32) / 2u32).pow(n / 2) * t
+/// The integrand on balls: the exact-degree rule's sum is an enclosure.
+fn j_t(n: u32) -> impl Fn(&Ball) -> Ball + Sync {
+    move |t: &Ball| {
+        let one = Ball::exact(Float::with_val(t.prec(), 1));
+        t.add(&one).mul_pow2(-1).pow_u(n / 2).mul(t)
     }
 }
 

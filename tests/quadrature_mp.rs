@@ -5,6 +5,7 @@
 use brdfnorm::derivation::builtin::energy;
 use brdfnorm::lobe::Lobe;
 use brdfnorm::lobe::float::{ExactValue, exact_approx};
+use brdfnorm::numeric::Ball;
 use brdfnorm::numeric::quadrature::{
     PeakMap, Quadrature, gauss_laguerre_mp, gauss_laguerre_nodes_mp, gauss_legendre_mp,
     gauss_legendre_nodes_mp, gauss_legendre_poly_mp, peak_laguerre_mp, romberg_mp, tanh_sinh,
@@ -25,6 +26,21 @@ fn lobe_t(lobe: Lobe, n: i64) -> impl Fn(&Float) -> Float {
             Lobe::PhongBrdf => t.clone().pow(n as i32 + 1),
             Lobe::BlinnPhongBrdf => h.pow(Float::with_val(p, n) / 2u32) * t,
             Lobe::BlinnPhong => h.pow(Float::with_val(p, n) / 2u32),
+        }
+    }
+}
+
+/// [`lobe_t`] on balls, for the bounded rules (n ≥ 0).
+fn lobe_ball(lobe: Lobe, n: i64) -> impl Fn(&Ball) -> Ball + Sync {
+    move |t: &Ball| {
+        let p = t.prec();
+        let h = t.add(&Ball::exact(Float::with_val(p, 1))).mul_pow2(-1);
+        let half_n = Ball::rational(&Rational::from((n, 2)), p);
+        match lobe {
+            Lobe::Phong => t.pow_u(n as u32),
+            Lobe::PhongBrdf => t.pow_u(n as u32 + 1),
+            Lobe::BlinnPhongBrdf => h.pow(&half_n).mul(t),
+            Lobe::BlinnPhong => h.pow(&half_n),
         }
     }
 }
@@ -188,9 +204,9 @@ fn large_legendre_orders_are_accurate_at_high_precision() {
 #[test]
 fn exact_degree_rule_gives_j_1000_to_working_precision() {
     let x = exact(Lobe::BlinnPhongBrdf, 1000);
-    let f = |t: &Float| -> Float {
-        let p = t.prec();
-        Float::with_val(p, Float::with_val(p, t + 1u32) / 2u32).pow(500u32) * t
+    let f = |t: &Ball| -> Ball {
+        let one = Ball::exact(Float::with_val(t.prec(), 1));
+        t.add(&one).mul_pow2(-1).pow_u(500).mul(t)
     };
     let q = gauss_legendre_poly_mp(
         &f,
@@ -308,7 +324,7 @@ fn gauss_legendre_ellipse_bounds_hold_on_the_lobes() {
     for lobe in Lobe::ALL {
         for n in [0i64, 1, 2, 3, 7, 10, 37, 100, 1000] {
             let x = exact(lobe, n);
-            let f = lobe_t(lobe, n);
+            let f = lobe_ball(lobe, n);
             for k in [4usize, 8, 16, 32, 64, 128] {
                 let e = lobe_ellipse(lobe, n, k);
                 let q = gauss_legendre_bounded(&f, &zero, &one, k, PREC, &e, PREC - 24);

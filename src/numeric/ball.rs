@@ -33,6 +33,7 @@
 use std::cmp::Ordering;
 
 use rug::float::{Constant, Round};
+use rug::ops::Pow;
 use rug::{Float, Integer, Rational};
 
 use super::interval::Interval;
@@ -302,6 +303,20 @@ impl Ball {
         self.prec().max(o.prec())
     }
 
+    /// The same ball with its midpoint rounded to nearest at `prec` bits, the rounding added to
+    /// the radius.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let third = Ball::exact(Float::with_val(300, 1) / 3u32).with_prec(53);
+    /// assert!(third.prec() == 53 && third.contains(&(Float::with_val(300, 1) / 3u32)));
+    /// ```
+    pub fn with_prec(&self, prec: u32) -> Ball {
+        let (mid, err) = nearest(prec, &self.mid);
+        Ball::new(mid, self.rad.add(&err))
+    }
+
     /// The sum.
     ///
     /// ```
@@ -366,6 +381,69 @@ impl Ball {
             .add(&self.rad.mul(&o.rad))
             .add(&err);
         Ball::new(mid, rad)
+    }
+
+    /// x·c for an exact float c (an integer coefficient, say): one rounding, and the radius
+    /// scaled by |c| — cheaper than [`Ball::mul`] with `Ball::exact(c)`, which would clone c.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let x = Ball::pi(64).mul_exact(&Float::with_val(8, -3));
+    /// assert!(x.contains(&(Float::with_val(300, rug::float::Constant::Pi) * -3i32)));
+    /// ```
+    pub fn mul_exact(&self, c: &Float) -> Ball {
+        let (mid, err) = nearest(self.prec(), &self.mid * c);
+        Ball::new(mid, self.rad.mul(&Mag::from_float(c)).add(&err))
+    }
+
+    /// xᵏ for an integer k ≥ 0: the midpoint by MPFR's correctly rounded power, the radius by the
+    /// mean value theorem, |(m + δ)ᵏ − mᵏ| ≤ k·r·(|m| + r)^(k−1) for |δ| ≤ r.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::ops::Pow;
+    /// use rug::Float;
+    /// let x = Ball::pi(64).pow_u(37);
+    /// assert!(x.contains(&Float::with_val(300, rug::float::Constant::Pi).pow(37u32)));
+    /// ```
+    pub fn pow_u(&self, k: u32) -> Ball {
+        if !self.is_finite() {
+            return Ball::entire(self.prec());
+        }
+        let (mid, err) = nearest(self.prec(), (&self.mid).pow(k));
+        if self.rad.is_zero() || k == 0 {
+            return Ball::new(mid, err);
+        }
+        let base = Mag::from_float(&self.mid).add(&self.rad);
+        let mut power = Mag::from_u64(1);
+        // (|m| + r)^(k−1) by squaring, each product rounded up.
+        let (mut b, mut e) = (base, k - 1);
+        while e > 0 {
+            if e & 1 == 1 {
+                power = power.mul(&b);
+            }
+            b = b.mul(&b);
+            e >>= 1;
+        }
+        let rad = Mag::from_u64(u64::from(k))
+            .mul(&self.rad)
+            .mul(&power)
+            .add(&err);
+        Ball::new(mid, rad)
+    }
+
+    /// xʸ = e^(y·ln x) for x > 0; the whole line if x's ball reaches 0 or below.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::ops::Pow;
+    /// use rug::{Float, Rational};
+    /// let x = Ball::exact(Float::with_val(64, 0.75)).pow(&Ball::rational(&Rational::from((37, 2)), 64));
+    /// assert!(x.contains(&Float::with_val(300, 0.75).pow(Float::with_val(300, 18.5))));
+    /// ```
+    pub fn pow(&self, y: &Ball) -> Ball {
+        self.ln().mul(y).exp()
     }
 
     /// The quotient; the whole line when the divisor may be 0.

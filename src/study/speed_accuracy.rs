@@ -12,13 +12,13 @@ use serde::{Deserialize, Serialize};
 use crate::derivation::builtin::energy;
 use crate::lobe::float::{ExactValue, exact_approx};
 use crate::lobe::{Exponent, Lobe, direct};
-use crate::numeric::Interval;
 use crate::numeric::precision::BITS_PER_DIGIT;
 use crate::numeric::quadrature::{
     Claim, Ellipse, Estimate, PeakMap, Quadrature, Sampling, clear_node_caches, gauss_kronrod,
     gauss_legendre, gauss_legendre_bounded, gauss_legendre_poly_mp, hemisphere_monte_carlo,
     peak_laguerre_mp, romberg_mp, simpson, tanh_sinh, tanh_sinh_f64,
 };
+use crate::numeric::{Ball, Interval};
 
 /// A way of computing J(n).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -258,6 +258,36 @@ fn mp_integrand(lobe: Lobe, n: i64) -> impl Fn(&Float) -> Float {
     }
 }
 
+/// [`mp_integrand`] in ball arithmetic, for the bounded rules: a ball containing the integrand
+/// at every t in the ball.
+fn ball_integrand(lobe: Lobe, n: i64) -> impl Fn(&Ball) -> Ball + Sync {
+    move |t: &Ball| {
+        let one = Ball::exact(Float::with_val(t.prec(), 1));
+        let half = t.add(&one).mul_pow2(-1);
+        let power = |x: &Ball, e: i64| -> Ball {
+            let k = u32::try_from(e.unsigned_abs()).unwrap_or(u32::MAX);
+            if e < 0 {
+                x.pow_u(k).recip()
+            } else {
+                x.pow_u(k)
+            }
+        };
+        let u = |e: i64| -> Ball {
+            if e % 2 == 0 {
+                power(&half, e / 2)
+            } else {
+                half.pow(&Ball::rational(&Rational::from((e, 2)), t.prec()))
+            }
+        };
+        match lobe {
+            Lobe::Phong => power(t, n),
+            Lobe::PhongBrdf => power(t, n + 1),
+            Lobe::BlinnPhongBrdf => u(n).mul(t),
+            Lobe::BlinnPhong => u(n),
+        }
+    }
+}
+
 /// The Bernstein ellipse for the k-point Gauss–Legendre bound of the t-form integrand at integer
 /// n ≥ 0 on [0, 1] (t = (1 + x)/2; for n < 0, ρ = 1: no bound is claimed). On E_ρ, with a = (ρ + 1/ρ)/2 its semi-major axis,
 /// |x| ≤ a, so |t| ≤ (1 + a)/2 and |1 + t| ≤ (3 + a)/2:
@@ -284,7 +314,6 @@ pub fn lobe_ellipse(lobe: Lobe, n: i64, k: usize) -> Ellipse {
         return Ellipse {
             rho: Rational::from(1),
             max_abs: Float::with_val(64, rug::float::Special::Infinity),
-            sensitivity: 0,
         };
     }
     let n = n as f64;
@@ -332,7 +361,6 @@ pub fn lobe_ellipse(lobe: Lobe, n: i64, k: usize) -> Ellipse {
     Ellipse {
         rho: rho_q,
         max_abs: m.hi().clone(),
-        sensitivity: n as usize + 2,
     }
 }
 
@@ -452,6 +480,7 @@ pub fn run(cfg: &Config, progress: &dyn Fn()) -> Vec<Point> {
                     let cap = d as f64;
                     let (zero, one) = (Float::with_val(prec, 0), Float::with_val(prec, 1));
                     let f = mp_integrand(lobe, n);
+                    let fb = ball_integrand(lobe, n);
                     // One rung: timed from empty node caches, scored, recorded.
                     let mut rung = |cost: String, run: &dyn Fn() -> Quadrature| {
                         let (secs, q) = time(cfg.repeats, || {
@@ -478,7 +507,7 @@ pub fn run(cfg: &Config, progress: &dyn Fn()) -> Vec<Point> {
                                 let ellipse = lobe_ellipse(lobe, n, k);
                                 rung(format!("k={k}"), &|| {
                                     gauss_legendre_bounded(
-                                        &f, &zero, &one, k, prec, &ellipse, target,
+                                        &fb, &zero, &one, k, prec, &ellipse, target,
                                     )
                                 });
                             }
@@ -486,7 +515,7 @@ pub fn run(cfg: &Config, progress: &dyn Fn()) -> Vec<Point> {
                             // ⌈(d+1)/2⌉ nodes: the rung that needs no error estimate.
                             if let Some(deg) = polynomial_degree(lobe, n).filter(|&g| g <= 4096) {
                                 rung(format!("k={} exact degree={deg}", deg / 2 + 1), &|| {
-                                    gauss_legendre_poly_mp(&f, &zero, &one, deg, prec)
+                                    gauss_legendre_poly_mp(&fb, &zero, &one, deg, prec)
                                 });
                             }
                         }

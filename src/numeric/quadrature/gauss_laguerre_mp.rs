@@ -10,8 +10,10 @@
 use rayon::prelude::*;
 use rug::Float;
 
-use super::orthopoly::{Laguerre, laguerre_nodes_f64, refine_root};
+use super::node_cache::EnclosedNodes;
+use super::orthopoly::{Laguerre, disjoint, enclose_root, laguerre_nodes_f64, refine_root};
 use super::tanh_sinh::Quadrature;
+use crate::numeric::Ball;
 
 /// Nodes and weights (σᵢ, wᵢ) for the weight e^(−σ) on [0, ∞).
 pub type LaguerreNodes = super::node_cache::Nodes;
@@ -53,6 +55,53 @@ fn compute(k: usize, prec: u32) -> Vec<(Float, Float)> {
             (x, w)
         })
         .collect()
+}
+
+/// The k-point Gauss–Laguerre rule enclosed: balls (Σᵢ, Wᵢ) at `prec` bits, nodes increasing,
+/// each Σᵢ proven to contain exactly one root σᵢ of Lₖ and Wᵢ to contain wᵢ = 1/(σᵢ·Lₖ′(σᵢ)²),
+/// by the interval Newton test started from the float rule's node, the balls checked pairwise
+/// disjoint (so they hold all k roots). A root that fails the test (none is known) makes the
+/// whole rule the whole line, so nothing built on it is claimed. k is clamped as in
+/// [`gauss_laguerre_nodes_mp`]; cached in the one node cache.
+///
+/// ```
+/// use brdfnorm::numeric::quadrature::gauss_laguerre_nodes_enclosed;
+/// use rug::Float;
+/// // L₂ = (σ² − 4σ + 2)/2: σ = 2 ∓ √2, w = (2 ± √2)/4.
+/// let r = gauss_laguerre_nodes_enclosed(2, 128);
+/// let s2 = Float::with_val(400, 2).sqrt();
+/// assert!(r[0].0.contains(&(Float::with_val(400, 2) - &s2)));
+/// assert!(r[1].1.contains(&((Float::with_val(400, 2) - &s2) / 4u32)));
+/// ```
+pub fn gauss_laguerre_nodes_enclosed(k: usize, prec: u32) -> EnclosedNodes {
+    let k = k.clamp(1, 400);
+    super::node_cache::nodes(
+        super::node_cache::Rule::GaussLaguerreEnclosed,
+        prec,
+        k,
+        || enclose(k, prec),
+    )
+}
+
+fn enclose(k: usize, prec: u32) -> Vec<(Ball, Ball)> {
+    let finder = Laguerre::new(k);
+    let floats = gauss_laguerre_nodes_mp(k, prec);
+    let fact = rug::Integer::from(rug::Integer::factorial(k as u32));
+    let nodes: Vec<Option<(Ball, Ball)>> = floats
+        .par_iter()
+        .map(|(x, _)| {
+            let r = enclose_root(&finder, x, prec)?;
+            // The finder works with k!·Lₖ: Lₖ′ = d/k!, exactly representable as a ball quotient.
+            let d = r.d.div(&Ball::integer(&fact, r.d.prec()));
+            let w = Ball::exact(Float::with_val(r.x.prec(), 1)).div(&d.mul(&d).mul(&r.x));
+            Some((r.x.with_prec(prec), w.with_prec(prec)))
+        })
+        .collect();
+    let nodes: Option<Vec<(Ball, Ball)>> = nodes.into_iter().collect();
+    match nodes {
+        Some(n) if disjoint(&n.iter().map(|(x, _)| x).collect::<Vec<_>>(), false) => n,
+        _ => vec![(Ball::entire(prec), Ball::entire(prec)); k],
+    }
 }
 
 fn apply(h: &dyn Fn(&Float) -> Float, nodes: &[(Float, Float)], prec: u32) -> [Float; 2] {

@@ -6,8 +6,12 @@
 use rayon::prelude::*;
 use rug::Float;
 
-use super::orthopoly::{Legendre, RootFinder, refine_root, rounding, three_orders};
+use super::node_cache::EnclosedNodes;
+use super::orthopoly::{
+    EnclosedRoot, Legendre, RootFinder, disjoint, enclose_root, refine_root, three_orders,
+};
 use super::tanh_sinh::Quadrature;
+use crate::numeric::Ball;
 
 /// Nodes and weights (xᵢ, wᵢ) on [−1, 1].
 pub type Nodes = super::node_cache::Nodes;
@@ -66,6 +70,109 @@ fn compute(k: usize, prec: u32) -> Vec<(Float, Float)> {
     nodes
 }
 
+/// The k-point Gauss–Legendre rule on [−1, 1] enclosed: balls (Xᵢ, Wᵢ) at `prec` bits, nodes
+/// decreasing, each Xᵢ proven to contain exactly one root xᵢ of Pₖ and Wᵢ to contain
+/// wᵢ = 2/((1 − xᵢ²)·Pₖ′(xᵢ)²). Each root of the non-negative half is enclosed by the interval
+/// Newton test (started from the float rule's node), the balls are checked pairwise disjoint —
+/// so they hold k distinct roots, all of Pₖ's — and the rule is mirrored exactly. A root that
+/// fails the test (none is known) gets the whole line as its ball, so every bound built on the
+/// rule is infinite rather than wrong. Cached per thread and (precision, order) in the one node
+/// cache.
+///
+/// ```
+/// use brdfnorm::numeric::quadrature::gauss_legendre_nodes_enclosed;
+/// use rug::Float;
+/// // P₃ = (5x³ − 3x)/2: x = √(3/5), 0, −√(3/5) with weights 5/9, 8/9, 5/9.
+/// let r = gauss_legendre_nodes_enclosed(3, 128);
+/// let x = (Float::with_val(400, 3) / 5u32).sqrt();
+/// assert!(r[0].0.contains(&x) && r[2].0.contains(&-x.clone()) && r[1].0.contains(&Float::new(64)));
+/// assert!(r[0].1.contains(&(Float::with_val(400, 5) / 9u32)));
+/// assert!(r[0].0.rad().to_float() < Float::with_val(64, 1) >> 125u32);
+/// ```
+pub fn gauss_legendre_nodes_enclosed(k: usize, prec: u32) -> EnclosedNodes {
+    let k = k.max(1);
+    super::node_cache::nodes(
+        super::node_cache::Rule::GaussLegendreEnclosed,
+        prec,
+        k,
+        || enclose(k, prec),
+    )
+}
+
+/// Balls containing Pₖ(x) and Pₖ′(x) for every x in the ball `x`, by the integer monomial form
+/// and rectangular splitting in ball arithmetic — the evaluation the enclosed nodes rest on. Its
+/// radius carries x's radius times the cancelling sum Σ|aᵢ|·i·|x|^(i−1), so the precision of x
+/// should exceed the bits wanted by about k·log₂(1 + √2) near x = ±1.
+///
+/// ```
+/// use brdfnorm::numeric::Ball;
+/// use brdfnorm::numeric::quadrature::legendre_p_ball;
+/// use rug::Float;
+/// // P₃(x) = (5x³ − 3x)/2: P₃(1/2) = −7/16, P₃′(1/2) = (15/4 − 3)/2 = 3/8.
+/// let (v, d) = legendre_p_ball(3, &Ball::exact(Float::with_val(64, 0.5)));
+/// assert!(v.contains(&Float::with_val(64, -0.4375)) && d.contains(&Float::with_val(64, 0.375)));
+/// ```
+pub fn legendre_p_ball(k: usize, x: &Ball) -> (Ball, Ball) {
+    Legendre::new(k).eval_ball(x)
+}
+
+/// The root of Pₖ near `guess`, enclosed in a ball at `prec` bits by the interval Newton test
+/// (docs/math.md § What "checked" means, Enclosed nodes), or `None` when the test fails — the guess is not within
+/// about its own accuracy of a root. The test that [`gauss_legendre_nodes_enclosed`] applies to
+/// each node, open to any guess.
+///
+/// ```
+/// use brdfnorm::numeric::quadrature::enclose_legendre_root;
+/// use rug::Float;
+/// // P₂ = (3x² − 1)/2 has its root at 1/√3 = 0.57735…; 0.6 is not near enough to be proven.
+/// let r = enclose_legendre_root(2, &(Float::with_val(128, 3).sqrt().recip()), 128).unwrap();
+/// assert!(r.contains(&Float::with_val(300, 3).sqrt().recip()));
+/// assert!(enclose_legendre_root(2, &Float::with_val(128, 0.6), 128).is_none());
+/// ```
+pub fn enclose_legendre_root(k: usize, guess: &Float, prec: u32) -> Option<Ball> {
+    enclose_root(&Legendre::new(k.max(1)), guess, prec).map(|r| r.x.with_prec(prec))
+}
+
+fn enclose(k: usize, prec: u32) -> Vec<(Ball, Ball)> {
+    let finder = Legendre::new(k);
+    let floats = gauss_legendre_nodes_mp(k, prec);
+    let half: Vec<(Ball, Ball)> = floats[..k.div_ceil(2)]
+        .par_iter()
+        .enumerate()
+        .map(|(i, (x, _))| {
+            let root = if k % 2 == 1 && i == k / 2 {
+                // The middle root of an odd Pₖ is exactly 0 (Pₖ is odd).
+                let zero = Ball::exact(Float::with_val(prec, 0));
+                let (_, d) = finder.eval_ball(&zero);
+                Some(EnclosedRoot { x: zero, d })
+            } else {
+                enclose_root(&finder, x, prec)
+            };
+            match root {
+                Some(r) => {
+                    let one_minus = Ball::exact(Float::with_val(r.x.prec(), 1)).sub(&r.x.mul(&r.x));
+                    let w = Ball::exact(Float::with_val(r.x.prec(), 2))
+                        .div(&one_minus.mul(&r.d.mul(&r.d)));
+                    (r.x.with_prec(prec), w.with_prec(prec))
+                }
+                None => (Ball::entire(prec), Ball::entire(prec)),
+            }
+        })
+        .collect();
+    let mut nodes = half.clone();
+    for (x, w) in half.iter().rev() {
+        if !x.mid_ref().is_zero() || !x.rad().is_zero() {
+            nodes.push((x.neg(), w.clone()));
+        }
+    }
+    let xs: Vec<&Ball> = nodes.iter().map(|(x, _)| x).collect();
+    if nodes.len() != k || !disjoint(&xs, true) {
+        // Two balls that may hold the same root do not prove k roots: nothing is claimed.
+        return vec![(Ball::entire(prec), Ball::entire(prec)); k];
+    }
+    nodes
+}
+
 fn weight(x: &Float, dp: &Float) -> Float {
     let prec = x.prec();
     let one_minus = Float::with_val(prec, 1) - Float::with_val(prec, x * x);
@@ -95,6 +202,52 @@ fn apply(
         s += v;
     }
     [s * &r, abs * r.abs()]
+}
+
+/// A ball containing Σ wᵢ f(c + r xᵢ)·r on [a, b] for the exact nodes and weights, from their
+/// enclosures and an integrand that maps a ball of arguments to a ball containing every value;
+/// the terms in parallel.
+fn apply_ball(
+    f: &(dyn Fn(&Ball) -> Ball + Sync),
+    a: &Float,
+    b: &Float,
+    nodes: &[(Ball, Ball)],
+) -> Ball {
+    let prec = a.prec();
+    let (a, b) = (Ball::exact(a.clone()), Ball::exact(b.clone()));
+    let c = a.add(&b).mul_pow2(-1);
+    let r = b.sub(&a).mul_pow2(-1);
+    let terms: Vec<Ball> = nodes
+        .par_iter()
+        .map(|(x, w)| f(&r.mul(x).add(&c)).mul(w))
+        .collect();
+    let sum = terms
+        .iter()
+        .fold(Ball::exact(Float::with_val(prec, 0)), |s, t| s.add(t));
+    sum.mul(&r)
+}
+
+/// The value and error bound of a ball, as a bounded rule reports them: the midpoint, and the
+/// radius plus `truncation` rounded up.
+fn bounded(sum: &Ball, truncation: &Float, evaluations: usize, target_bits: u32) -> Quadrature {
+    let prec = sum.prec();
+    let error = Float::with_val_round(
+        prec,
+        &sum.rad().to_float() + truncation,
+        rug::float::Round::Up,
+    )
+    .0;
+    let value = sum.mid();
+    let converged = sum.is_finite()
+        && error.is_finite()
+        && error <= Float::with_val(prec, value.abs_ref()) >> target_bits;
+    Quadrature {
+        value,
+        error,
+        evaluations: evaluations as u64,
+        converged,
+        claim: super::Claim::Bound,
+    }
 }
 
 /// ∫ₐᵇ f with the k-point Gauss–Legendre rule (k ≥ 4) at `prec` bits (a's and b's own precision
@@ -218,9 +371,6 @@ pub struct Ellipse {
     pub rho: rug::Rational,
     /// An upper bound of |f| on E_ρ (evaluated with outward rounding by the caller).
     pub max_abs: Float,
-    /// An upper bound of |x·f′(x)/f(x)| on [a, b] in ulps per ulp: how far the rounding of a node
-    /// moves the integrand (n for tⁿ), for the rounding allowance.
-    pub sensitivity: usize,
 }
 
 /// ∫ₐᵇ f with the k-point Gauss–Legendre rule and a proven error bound: for f analytic inside
@@ -230,30 +380,31 @@ pub struct Ellipse {
 /// |∫ₐᵇ f − G_k| ≤ (b − a)/2 · 64·M / (15·(1 − ρ⁻²)·ρ^(2k))
 /// ```
 ///
-/// (docs/math.md, § What "checked" means: Trefethen's Theorem 19.3 in the k-point
-/// form), evaluated in interval arithmetic and rounded up; to it is added the rounding allowance of
-/// [`gauss_legendre_poly_mp`] with k + `sensitivity` terms. a and b are taken at `prec` bits, and
-/// the bound is for that interval. The claim is [`super::Claim::Bound`] — the truncation part is
-/// the theorem; the rounding part is the exact-degree rule's a-priori allowance for nodes
-/// computed to full precision (see [`super::Claim`]). Converged when it is below
-/// 2^(−target_bits)·|G|. Evaluations: k.
+/// (docs/math.md, § What "checked" means: Trefethen's Theorem 19.3 in the k-point form),
+/// evaluated in interval arithmetic and rounded up. G_k itself is evaluated in ball arithmetic on
+/// the enclosed nodes and weights ([`gauss_legendre_nodes_enclosed`]), with `f` mapping a ball of
+/// arguments to a ball of values, so the error is the truncation bound plus the sum's radius: an
+/// enclosure of the integral over [a, b] as given (at `prec` bits), no allowance assumed. The
+/// claim is [`super::Claim::Bound`]; converged when the error is below 2^(−target_bits)·|G|.
+/// Evaluations: k.
 ///
 /// ```
+/// use brdfnorm::numeric::Ball;
 /// use brdfnorm::numeric::quadrature::{Claim, Ellipse, gauss_legendre_bounded};
 /// use rug::{Float, Rational};
 /// let p = 256;
 /// // ∫₀¹ eᵗ dt = e − 1; on [0, 1], x ↦ e^((1+x)/2) is entire and |e^((1+x)/2)| ≤ e^((1+a)/2)
 /// // on E_ρ, a = (ρ + 1/ρ)/2 its semi-major axis. ρ = 8: a = 65/16, M ≤ e^(81/32) < 12.6.
-/// let f = |t: &Float| Float::with_val(p, t.exp_ref());
-/// let e = Ellipse { rho: Rational::from(8), max_abs: Float::with_val(p, 12.6), sensitivity: 1 };
+/// let f = |t: &Ball| t.exp();
+/// let e = Ellipse { rho: Rational::from(8), max_abs: Float::with_val(p, 12.6) };
 /// let (zero, one) = (Float::with_val(p, 0), Float::with_val(p, 1));
 /// let q = gauss_legendre_bounded(&f, &zero, &one, 20, p, &e, 100);
-/// let exact = Float::with_val(p, one.exp_ref()) - 1u32;
+/// let exact = Float::with_val(p + 64, Float::with_val(p + 64, 1).exp_ref()) - 1u32;
 /// assert_eq!(q.claim, Claim::Bound);
-/// assert!(q.converged && Float::with_val(p, &q.value - &exact).abs() <= q.error);
+/// assert!(q.converged && Float::with_val(p + 64, &q.value - &exact).abs() <= q.error);
 /// ```
 pub fn gauss_legendre_bounded(
-    f: &dyn Fn(&Float) -> Float,
+    f: &(dyn Fn(&Ball) -> Ball + Sync),
     a: &Float,
     b: &Float,
     k: usize,
@@ -264,7 +415,7 @@ pub fn gauss_legendre_bounded(
     use crate::numeric::Interval;
     let k = k.max(1);
     let (a, b) = (Float::with_val(prec, a), Float::with_val(prec, b));
-    let [g, abs] = apply(f, &a, &b, &gauss_legendre_nodes_mp(k, prec));
+    let sum = apply_ball(f, &a, &b, &gauss_legendre_nodes_enclosed(k, prec));
     let truncation = if ellipse.rho > 1 {
         let rho = Interval::rational(&ellipse.rho, 64);
         let one = Interval::point(Float::with_val(64, 1));
@@ -284,41 +435,31 @@ pub fn gauss_legendre_bounded(
     } else {
         Float::with_val(64, rug::float::Special::Infinity)
     };
-    let error = Float::with_val_round(
-        64,
-        &truncation + &rounding(&abs, k + ellipse.sensitivity, prec),
-        rug::float::Round::Up,
-    )
-    .0;
-    let converged = g.is_finite() && error <= Float::with_val(prec, g.abs_ref()) >> target_bits;
-    Quadrature {
-        value: g,
-        error: Float::with_val_round(prec, error, rug::float::Round::Up).0,
-        evaluations: k as u64,
-        converged,
-        claim: super::Claim::Bound,
-    }
+    bounded(&sum, &truncation, k, target_bits)
 }
 
 /// ∫ₐᵇ p for a polynomial p of degree ≤ `degree`, with the ⌈(degree + 1)/2⌉-point rule, which
-/// integrates it exactly: the only error is rounding — in the nodes (≈ 2^(−prec), moving p by
-/// |p′|·2^(−prec)) and in the sum. The claim is (8k + 64 + 4·degree) ulps of Σ|wᵢ p(xᵢ)|, which
-/// covers p′/p up to the degree (true for the lobes' (1+t)/2 powers on [0, 1]). The integrand
-/// runs in parallel, hence `Sync`.
+/// integrates it exactly: the only error is the rule's evaluation, done in ball arithmetic on the
+/// enclosed nodes and weights ([`gauss_legendre_nodes_enclosed`]) with `p` mapping a ball of
+/// arguments to a ball of values — so the error is the sum's radius, an enclosure. That `p` is a
+/// polynomial of that degree is the caller's hypothesis (the lobes' tⁿ and ((1+t)/2)^(n/2) for
+/// even n are). The integrand runs in parallel, hence `Sync`.
 ///
 /// ```
+/// use brdfnorm::numeric::Ball;
 /// use brdfnorm::numeric::quadrature::gauss_legendre_poly_mp;
-/// use rug::{Float, Rational, ops::Pow};
+/// use rug::{Float, Rational};
 /// // ∫₀¹ ((1+t)/2)^500·t dt = E(1000)/(2π) of blinn-phong-brdf = 4(1000 + 2^(−500))/(1002·1004).
 /// let p = 3400;
-/// let f = |t: &Float| Float::with_val(p, Float::with_val(p, t + 1u32) / 2u32).pow(500u32) * t;
+/// let one = Ball::exact(Float::with_val(p, 1));
+/// let f = |t: &Ball| t.add(&one).mul_pow2(-1).pow_u(500).mul(t);
 /// let q = gauss_legendre_poly_mp(&f, &Float::with_val(p, 0), &Float::with_val(p, 1), 501, p);
 /// let exact = (Rational::from(1000) + (Rational::from(1) >> 500u32)) * 4u32 / (1002u32 * 1004);
 /// assert!(q.converged && q.evaluations == 251);
 /// assert!(Float::with_val(p, &q.value - &exact).abs() <= q.error);
 /// ```
 pub fn gauss_legendre_poly_mp(
-    f: &(dyn Fn(&Float) -> Float + Sync),
+    f: &(dyn Fn(&Ball) -> Ball + Sync),
     a: &Float,
     b: &Float,
     degree: usize,
@@ -326,32 +467,8 @@ pub fn gauss_legendre_poly_mp(
 ) -> Quadrature {
     let k = (degree / 2 + 1).max(1);
     let (a, b) = (Float::with_val(prec, a), Float::with_val(prec, b));
-    let nodes = gauss_legendre_nodes_mp(k, prec);
-    // The integrand in parallel: at 10³ digits it is a tenth of the cost.
-    let c = Float::with_val(prec, &a + &b) / 2u32;
-    let r = Float::with_val(prec, &b - &a) / 2u32;
-    let terms: Vec<Float> = nodes
-        .par_iter()
-        .map(|(x, w)| f(&(Float::with_val(prec, &r * x) + &c)) * w)
-        .collect();
-    let mut g = Float::with_val(prec, 0);
-    let mut abs = Float::with_val(prec, 0);
-    for v in &terms {
-        g += v;
-        if v.is_sign_negative() {
-            abs -= v;
-        } else {
-            abs += v;
-        }
-    }
-    g *= &r;
-    abs *= r.abs();
-    let error = rounding(&abs, k + degree / 2, prec);
-    Quadrature {
-        converged: g.is_finite(),
-        claim: super::Claim::Bound,
-        value: g,
-        error,
-        evaluations: k as u64,
-    }
+    let sum = apply_ball(f, &a, &b, &gauss_legendre_nodes_enclosed(k, prec));
+    let mut q = bounded(&sum, &Float::with_val(prec, 0), k, 0);
+    q.converged = sum.is_finite();
+    q
 }

@@ -16,13 +16,16 @@ pub use f64_rules::{
     Estimate, gauss_kronrod, gauss_legendre, gauss_legendre_nodes, simpson, tanh_sinh_f64,
 };
 pub use gauss_laguerre_mp::{
-    PeakMap, gauss_laguerre_mp, gauss_laguerre_nodes_mp, peak_laguerre_mp,
+    PeakMap, gauss_laguerre_mp, gauss_laguerre_nodes_enclosed, gauss_laguerre_nodes_mp,
+    peak_laguerre_mp,
 };
 pub use gauss_legendre_mp::{
-    Ellipse, gauss_legendre_adaptive, gauss_legendre_bounded, gauss_legendre_mp,
-    gauss_legendre_nodes_mp, gauss_legendre_poly_mp,
+    Ellipse, enclose_legendre_root, gauss_legendre_adaptive, gauss_legendre_bounded,
+    gauss_legendre_mp, gauss_legendre_nodes_enclosed, gauss_legendre_nodes_mp,
+    gauss_legendre_poly_mp, legendre_p_ball,
 };
 pub use monte_carlo::{Sampling, hemisphere_monte_carlo};
+pub use node_cache::EnclosedNodes;
 pub use orthopoly::extrapolated_error;
 pub use romberg_mp::romberg_mp;
 pub use tanh_sinh::{Claim, NotConverged, Quadrature, agrees, integrate, tanh_sinh};

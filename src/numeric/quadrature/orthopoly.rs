@@ -10,6 +10,8 @@
 
 use rug::{Assign, Float, Integer};
 
+use crate::numeric::{Ball, Mag};
+
 /// p(y) = Σᵢ aᵢ yⁱ with integer coefficients.
 #[derive(Clone, Debug)]
 pub(super) struct IntPoly {
@@ -108,6 +110,168 @@ pub(super) fn eval_with_derivative(q: &IntPoly, y: &Float) -> (Float, Float) {
     (acc, dacc)
 }
 
+/// [`eval_with_derivative`] in ball arithmetic: balls containing p(y) and y·p′(y) for every y
+/// in the ball `y` — the same rectangular splitting, each operation's rounding and the input's
+/// radius carried in the result's radius. On a ball of radius ε about y the radius grows by about
+/// ε·Σ|aᵢ|·i·|y|^(i−1), the cancelling sum: the guard bits that keep the midpoint accurate keep
+/// the radius small too.
+pub(super) fn eval_ball_with_derivative(q: &IntPoly, y: &Ball) -> (Ball, Ball) {
+    let p = y.prec();
+    let len = q.af.len();
+    let m = ((len as f64).sqrt().ceil() as usize).max(1);
+    let mut pows = Vec::with_capacity(m + 1);
+    pows.push(Ball::exact(Float::with_val(p, 1)));
+    for j in 1..=m {
+        let next = pows[j - 1].mul(y);
+        pows.push(next);
+    }
+    let blocks = len.div_ceil(m);
+    let zero = Ball::exact(Float::with_val(p, 0));
+    let (mut acc, mut dacc) = (zero.clone(), zero.clone());
+    for b in (0..blocks).rev() {
+        let mut s = Ball::exact(Float::with_val(p, &q.af[b * m]));
+        let mut u = zero.clone();
+        let block = &q.af[b * m + 1..((b + 1) * m).min(len)];
+        for (j, (c, y_j)) in block.iter().zip(&pows[1..]).enumerate() {
+            let term = y_j.mul_exact(c);
+            u = u.add(&term.mul_exact(&Float::with_val(64, j + 1)));
+            s = s.add(&term);
+        }
+        let r = s.mul_exact(&Float::with_val(64, b * m)).add(&u);
+        if b + 1 == blocks {
+            acc = s;
+            dacc = r;
+        } else {
+            acc = acc.mul(&pows[m]).add(&s);
+            dacc = dacc.mul(&pows[m]).add(&r);
+        }
+    }
+    (acc, dacc)
+}
+
+/// A root of a Gauss rule's polynomial, enclosed: the ball `x` contains exactly one root, and `d`
+/// contains p′ there (at the finder's scale).
+#[derive(Clone, Debug)]
+pub(super) struct EnclosedRoot {
+    pub(super) x: Ball,
+    pub(super) d: Ball,
+}
+
+/// The root near x̃, enclosed by the interval Newton test: with X = x̃ ± ε and
+/// N = x̃ − p(x̃)/p′(X), N ⊂ X proves that X holds exactly one root ξ of p, and that ξ ∈ N
+/// (docs/math.md § What "checked" means, Enclosed nodes).
+///
+/// Only p(x̃) and p′(x̃) need the full precision — one ball evaluation at the point, at `prec` +
+/// guard bits. p′(X) is needed to a few bits, and p′ over any ball containing X will do, so it
+/// is evaluated over X rounded outward to guard + 48 bits; p″ over that ball comes from the
+/// differential equation. The weight's p′(ξ) is then p′(x̃) + p″(X)·(N − x̃) (mean value
+/// theorem: ξ and the point between lie in N ⊂ X), to full precision without another
+/// evaluation.
+///
+/// A node of a float rule is already a root to `prec` bits, and is tested as it is. Otherwise
+/// (or when the monomial basis cancels more bits than `prec` has: ε ≈ 2^(−prec), and p′ over X
+/// loses the guard bits) x̃ is polished by float Newton steps at max(prec, guard) + guard bits
+/// and tested again. Returns `None` when the test fails, or when x̃ was not a root to about half
+/// of `prec` bits (Newton would have wandered to another root).
+pub(super) fn enclose_root(finder: &dyn RootFinder, x0: &Float, prec: u32) -> Option<EnclosedRoot> {
+    let guard = finder.guard_bits(x0.to_f64());
+    let exp = x0.get_exp().unwrap_or(0);
+    let near = exp.saturating_sub(prec as i32 - 8);
+    if let Some(r) = newton_test(finder, &Float::with_val(prec + guard + 16, x0), guard, near) {
+        return Some(r);
+    }
+    let wp = prec.max(guard) + guard + 16;
+    let mut xm = Float::with_val(wp, x0);
+    for _ in 0..8 {
+        let (v, d) = finder.eval(&xm);
+        let step = Float::with_val(wp, &v / &d);
+        xm -= &step;
+        // Quadratic convergence: a step below 2^(−wp/2) (with a margin) leaves wp bits.
+        let done = step.is_zero()
+            || step.get_exp().unwrap_or(i32::MIN)
+                < xm.get_exp().unwrap_or(0).saturating_sub(wp as i32 / 2 + 16);
+        if done || !step.is_finite() {
+            break;
+        }
+    }
+    // A guess that was not a root to about half its precision is refused, not replaced by
+    // whatever root Newton's method wandered to.
+    let moved = Float::with_val(wp, &xm - x0);
+    if !moved.is_zero()
+        && moved
+            .get_exp()
+            .is_none_or(|e| e > exp.saturating_sub(prec as i32 / 2))
+    {
+        return None;
+    }
+    newton_test(finder, &xm, guard, i32::MAX)
+}
+
+/// The interval Newton test of [`enclose_root`] at x̃'s precision, if the Newton step is below
+/// 2^`max_step_exp` (a looser x̃ is left to the polishing path). ε starts at four times the step
+/// plus a few ulps and grows by 2⁸ on failure, four times.
+fn newton_test(
+    finder: &dyn RootFinder,
+    xm: &Float,
+    guard: u32,
+    max_step_exp: i32,
+) -> Option<EnclosedRoot> {
+    let wp = xm.prec();
+    let lp = guard + 48;
+    let at = Ball::exact(xm.clone());
+    let (v, d_at) = finder.eval_ball(&at);
+    if !v.is_finite() || d_at.contains_zero() {
+        return None;
+    }
+    // |p(x̃)|/|p′(x̃)| rounded up, plus 2^(EXP(x̃) − wp + 4) for the midpoint's own grid and the
+    // evaluation's rounding.
+    let step = Mag::from_float(v.mid_ref())
+        .add(&v.rad())
+        .div(&Mag::from_float_lower(d_at.mid_ref()).sub_lower(&d_at.rad()));
+    if step
+        .bit_length()
+        .is_some_and(|b| b > i64::from(max_step_exp))
+    {
+        return None;
+    }
+    let ulp = Mag::pow2(i64::from(xm.get_exp().unwrap_or(0)) - i64::from(wp) + 4);
+    let mut eps = step.mul(&Mag::from_u64(4)).add(&ulp);
+    for _ in 0..4 {
+        let wide = Ball::new(xm.clone(), eps).with_prec(lp);
+        let (pw, dw) = finder.eval_ball(&wide);
+        if !dw.contains_zero() {
+            let n = at.sub(&v.div(&dw));
+            // |mid(N) − x̃| + rad(N) < ε, every term rounded up: N inside X.
+            let off = Ball::exact(n.mid()).sub(&at);
+            let reach = Mag::from_float(off.mid_ref()).add(&off.rad()).add(&n.rad());
+            if reach < eps {
+                let curvature = finder.second_ball(&wide, &pw, &dw);
+                let d = d_at.add(&curvature.mul(&n.sub(&at)));
+                return (!d.contains_zero()).then_some(EnclosedRoot { x: n, d });
+            }
+        }
+        eps = eps.mul(&Mag::pow2(8));
+    }
+    None
+}
+
+/// Whether the balls, in order, are pairwise disjoint: each lies strictly below (or above, if
+/// `decreasing`) the next. Disjoint balls that each hold exactly one root hold distinct roots,
+/// so k of them are all the roots of a degree-k polynomial.
+pub(super) fn disjoint(xs: &[&Ball], decreasing: bool) -> bool {
+    xs.windows(2).all(|w| {
+        let (lo, hi) = if decreasing {
+            (w[1], w[0])
+        } else {
+            (w[0], w[1])
+        };
+        let gap = hi.sub(lo);
+        // hi − lo > r_lo + r_hi, the difference's own radius included.
+        !gap.mid_ref().is_sign_negative()
+            && Mag::from_float_lower(gap.mid_ref()).sub_lower(&gap.rad()) > lo.rad().add(&hi.rad())
+    })
+}
+
 /// The error claim for a Gauss rule G(k) from d₀ = |G(k/2) − G(k/4)| and d₁ = |G(k) − G(k/2)|.
 ///
 /// On an integrand analytic in an ellipse about the interval (or, for Laguerre, of exponential
@@ -169,6 +333,11 @@ pub(super) fn three_orders(
 pub(super) trait RootFinder: Sync {
     /// (p(x), p′(x)) at x's precision.
     fn eval(&self, x: &Float) -> (Float, Float);
+    /// Balls containing p(x) and p′(x) for every x in the ball (same scale as `eval`).
+    fn eval_ball(&self, x: &Ball) -> (Ball, Ball);
+    /// A ball containing p″ over the ball x, from balls v ∋ p and d ∋ p′ over it, by the
+    /// polynomial's differential equation.
+    fn second_ball(&self, x: &Ball, v: &Ball, d: &Ball) -> Ball;
     /// Guard bits to add to the working precision at the approximate root x.
     fn guard_bits(&self, x: f64) -> u32;
     /// [p″(x), p‴(x)] from p(x) and p′(x), by the polynomial's differential equation.
@@ -240,6 +409,8 @@ pub(super) fn refine_root(finder: &dyn RootFinder, x0: f64, prec: u32) -> (Float
 pub(super) struct Legendre {
     k: usize,
     a: IntPoly,
+    /// A′, for Pₖ′ = 2x·A′(x²) on a ball about 0 (even k), where y·A′(y)/x cannot be divided.
+    da: IntPoly,
 }
 
 impl Legendre {
@@ -253,11 +424,9 @@ impl Legendre {
                 * Integer::from(Integer::binomial_u(2 * ku - 2 * i, ku));
             if i.is_multiple_of(2) { c } else { -c }
         };
-        let a: Vec<Integer> = (0..=d).map(coeff).collect();
-        Legendre {
-            k,
-            a: IntPoly::new(a),
-        }
+        let a = IntPoly::new((0..=d).map(coeff).collect());
+        let da = a.derivative();
+        Legendre { k, a, da }
     }
 }
 
@@ -275,6 +444,27 @@ impl RootFinder for Legendre {
             (a, d)
         };
         (v >> self.k as u32, d >> self.k as u32)
+    }
+    fn eval_ball(&self, x: &Ball) -> (Ball, Ball) {
+        let y = x.mul(x);
+        let (a, ya) = eval_ball_with_derivative(&self.a, &y);
+        let (v, d) = if self.k % 2 == 1 {
+            (a.mul(x), ya.mul_pow2(1).add(&a))
+        } else if x.contains_zero() {
+            let (da, _) = eval_ball_with_derivative(&self.da, &y);
+            (a, da.mul(x).mul_pow2(1))
+        } else {
+            (a, ya.mul_pow2(1).div(x))
+        };
+        let s = -(self.k as i32);
+        (v.mul_pow2(s), d.mul_pow2(s))
+    }
+    /// Pₖ″ = (2xPₖ′ − k(k + 1)Pₖ)/(1 − x²).
+    fn second_ball(&self, x: &Ball, v: &Ball, d: &Ball) -> Ball {
+        let p = x.prec();
+        let kk = Float::with_val(64, self.k as u64 * (self.k as u64 + 1));
+        let one_minus = Ball::exact(Float::with_val(p, 1)).sub(&x.mul(x));
+        x.mul(d).mul_pow2(1).sub(&v.mul_exact(&kk)).div(&one_minus)
     }
     /// |Pₖ′| ≥ 1 at the roots, so the loss at x is log₂ Σ|aⱼ|x^(2j) − k bits, plus the powers' own
     /// rounding.
@@ -338,6 +528,17 @@ impl RootFinder for Laguerre {
         let (v, xd) = eval_with_derivative(&self.a, x);
         let d = xd / x;
         (v, d)
+    }
+    fn eval_ball(&self, x: &Ball) -> (Ball, Ball) {
+        let (v, xd) = eval_ball_with_derivative(&self.a, x);
+        let d = xd.div(x);
+        (v, d)
+    }
+    /// Lₖ″ = ((x − 1)Lₖ′ − kLₖ)/x (any common scale).
+    fn second_ball(&self, x: &Ball, v: &Ball, d: &Ball) -> Ball {
+        let one = Ball::exact(Float::with_val(x.prec(), 1));
+        let k = Float::with_val(64, self.k as u64);
+        x.sub(&one).mul(d).sub(&v.mul_exact(&k)).div(x)
     }
     fn guard_bits(&self, x: f64) -> u32 {
         // |Lₖ′| ≥ 1 at the roots (the weight 1/(x·Lₖ′²) is below 1 where x ≥ 1, and the small

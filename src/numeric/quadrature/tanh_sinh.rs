@@ -13,11 +13,10 @@ use rug::float::Constant;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Claim {
-    /// A bound on the rule's truncation error from a theorem whose hypotheses were checked (the
-    /// exact-degree rule: zero; Gauss–Legendre on a Bernstein ellipse), plus an a-priori rounding
-    /// allowance for the nodes, weights and sum — (8·terms + 64) ulps of Σ|wᵢfᵢ|, which assumes
-    /// nodes computed to full precision (Halley's iteration at tripled precision) and is not
-    /// itself an enclosure.
+    /// An enclosure: the rule's truncation error bounded by a theorem whose hypotheses were
+    /// checked (the exact-degree rule: zero; Gauss–Legendre on a Bernstein ellipse), plus the
+    /// radius of the rule's sum evaluated in ball arithmetic on enclosed nodes and weights (the
+    /// interval Newton test) with an integrand evaluated on balls — no rounding is assumed.
     Bound,
     /// An extrapolation from the rule's own convergence (successive levels or orders): honest on
     /// the lobes in the test harness, but not a proof.
