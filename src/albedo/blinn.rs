@@ -21,119 +21,216 @@ use rug::Float;
 use rug::float::Constant;
 use rug::ops::Pow;
 
-use super::integrals::{accept, power_tail};
+use super::integrals::{accept, power_tail_ball};
 use super::{Error, Result};
 use crate::lobe::Lobe;
-use crate::numeric::quadrature::{
-    NotConverged, agrees, gauss_legendre_adaptive, gauss_legendre_mp, tanh_sinh,
-};
+use crate::numeric::quadrature::{NotConverged, agrees, gauss_legendre_certified, tanh_sinh};
+use crate::numeric::{Ball, CBall, Enclosure, Mag};
 
-/// E(α) over the half vector at `n`'s precision (α may carry more), with an error claim: the
-/// adaptive Gauss–Legendre estimate of the clipped band (an estimate, see
-/// [`gauss_legendre_adaptive`]) plus the rounding. The band never fails to converge on a valid
-/// input: a band limited by rounding, or one that would need more than 2¹² bisections, returns
-/// its (large) claim, and the caller's Ziv loop raises the precision.
+/// E(α) over the half vector at `n`'s precision (α may carry more), with an error bound: the
+/// value and radius of [`h_frame_ball`] at the exact floats n and α.
+///
+/// # Errors
+/// As [`h_frame_ball`].
+pub fn h_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
+    let e = h_frame_ball(lobe, &Ball::exact(n.clone()), &Ball::exact(alpha.clone()))?;
+    Ok((e.mid(), e.rad().to_float()))
+}
+
+/// A ball containing E(α) over the half vector for every n and α in their balls, at `n`'s
+/// precision: the closed part (the power tails on [u_hi, 1]) in ball arithmetic, and the clipped
+/// band by [`gauss_legendre_certified`] — its integrand written once over [`Enclosure`] and
+/// evaluated on real balls at enclosed nodes and on disks for the ellipse bounds. So the claim is
+/// a bound, n's own rounding included when the caller passes `Ball::rational(n, p)`. The band
+/// is asked for 2^(24−p) of E; short of that (more than 2¹² panels, none known) the ball is
+/// just wider and the caller's Ziv loop raises the precision.
+///
+/// ```
+/// use brdfnorm::albedo::blinn::h_frame_ball;
+/// use brdfnorm::lobe::Lobe;
+/// use brdfnorm::numeric::Ball;
+/// use rug::{Float, Rational};
+/// // blinn-phong-brdf at n = 37, α = 30° = π/6: E = 0.4440444368189870949489462… (to 25
+/// // digits, as the double integral over V gives it).
+/// let p = 160;
+/// let alpha = Ball::pi(p + 64).mul(&Ball::rational(&Rational::from((1, 6)), p + 64));
+/// let e = h_frame_ball(Lobe::BlinnPhongBrdf, &Ball::rational(&Rational::from(37), p), &alpha).unwrap();
+/// let want = Float::with_val(p, Float::parse("0.4440444368189870949489462").unwrap());
+/// assert!(Float::with_val(p, e.mid_ref() - &want).abs() < 1e-25 && e.rad().to_float() < 1e-30);
+/// ```
 ///
 /// # Errors
 /// A value that is not finite (none is known).
-pub fn h_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
+pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball) -> Result<Ball> {
     let p = n.prec();
     let brdf = lobe == Lobe::BlinnPhongBrdf;
-    let (s, c) = (
-        Float::with_val(p, alpha.sin_ref()),
-        Float::with_val(p, alpha.cos_ref()),
-    );
-    let pi = Float::with_val(p, Constant::Pi);
-    let u_hi = (Float::with_val(p, &s + 1u32) / 2u32).sqrt();
+    let (s, c) = (alpha.sin(), alpha.cos());
+    let one = Ball::exact(Float::with_val(p, 1));
+    let pi = Ball::pi(p);
+    let u_hi = s.add(&one).mul_pow2(-1).sqrt();
     // Full azimuth: ∫(a cos φ + b) = 2πb, ∫(·)² = πa² + 2πb².
     //   w = 1:    4·2πcu                    → 8πc ∫ u^(n+1)
     //   w = N·V:  4(2u(πa² + 2πb²) − 2πcb)  → 8π[(s² − c²)∫u^(n+1) + (2c² − s²)∫u^(n+3)]
-    let tail = |k: u32| power_tail(&u_hi, &Float::with_val(p, n + k));
-    // With the size of its terms, for the rounding claim: near grazing light the two BRDF terms
-    // cancel to a small fraction of either.
-    let (full, full_size) = if brdf {
-        let (s2, c2) = (Float::with_val(p, &s * &s), Float::with_val(p, &c * &c));
-        let (t1, t3) = (tail(1), tail(3));
-        let lin = Float::with_val(p, &s2 - &c2) * &t1;
-        let cub = (Float::with_val(p, &c2 * 2u32) - &s2) * &t3;
-        let size =
-            Float::with_val(p, &s2 + &c2) * &t1 + (Float::with_val(p, &c2 * 2u32) + &s2) * &t3;
-        let eight_pi = Float::with_val(p, &pi * 8u32);
-        (Float::with_val(p, &eight_pi * (lin + cub)), eight_pi * size)
+    let tail = |k: u32| power_tail_ball(&u_hi, &n.add(&Ball::exact(Float::with_val(p, k))));
+    let eight_pi = pi.mul_pow2(3);
+    let full = if brdf {
+        let (s2, c2) = (s.mul(&s), c.mul(&c));
+        let lin = s2.sub(&c2).mul(&tail(1));
+        let cub = c2.mul_pow2(1).sub(&s2).mul(&tail(3));
+        eight_pi.mul(&lin.add(&cub))
     } else {
-        let v = Float::with_val(p, &pi * 8u32) * &c * tail(1);
-        (v.clone(), v)
+        eight_pi.mul(&c).mul(&tail(1))
     };
-    // u^(n−1) (or the tails' u^(n+k)) with u within an ulp moves by |n| ulps; the rest by a few.
-    let weight = Float::with_val(p, n.abs_ref()) * 4u32 + 32u32;
-    if s.is_zero() {
-        let rounding = Float::with_val(p, &full_size * &weight) >> p;
-        return Ok((full, rounding));
+    if s.mid_ref().is_zero() && s.rad().is_zero() {
+        return finite(full);
     }
-    // The clipped band u ∈ [u_lo, u_hi], i.e. v = 2u² − 1 ∈ [−s, s], in θ with v = −s·cos θ:
-    // 1 − κ² = sin²θ/(1 − v²), so sin φ₀ = sin θ/√(1 − v²), cos φ₀ = c·cos θ/√(1 − v²) and
-    // φ₀ = atan2(sin θ, c·cos θ); with du = s·sin θ dθ/(4u) the integrand is analytic on
-    // [0, π] (the square roots at u_lo and u_hi are gone), its nearest singularities the zeros
-    // of 1 − v² and of 1 + v at distance about cos α off the ends.
-    // 1 ± v = (1 − s) + 2s·sin²(θ/2) or cos²(θ/2), with 1 − s = c²/(1 + s): near grazing light
-    // 1 − s is tiny, and 1 − s·cos θ computed as written would lose log₂(1/(1 − s)) bits just
-    // where u^(n−1) is largest for n < 1.
-    let one_minus_s = Float::with_val(p, &c * &c) / Float::with_val(p, &s + 1u32);
-    let two_s = Float::with_val(p, &s * 2u32);
-    let g = |th: &Float| -> Float {
-        let half_th = Float::with_val(p, th / 2u32);
-        let (sh, ch) = (
-            Float::with_val(p, half_th.sin_ref()),
-            Float::with_val(p, half_th.cos_ref()),
-        );
-        let st = Float::with_val(p, &sh * &ch) * 2u32;
-        let ct = Float::with_val(p, &ch * &ch) - Float::with_val(p, &sh * &sh);
-        let one_plus_v = Float::with_val(p, &sh * &sh) * &two_s + &one_minus_s;
-        let one_minus_v = Float::with_val(p, &ch * &ch) * &two_s + &one_minus_s;
-        let u = (Float::with_val(p, &one_plus_v / 2u32)).sqrt();
-        let root = (Float::with_val(p, &one_minus_v / 2u32)).sqrt();
-        let d = Float::with_val(p, &one_plus_v * &one_minus_v).sqrt();
-        let cct = Float::with_val(p, &c * &ct);
-        let sin0 = Float::with_val(p, &st / &d);
-        let phi0 = Float::with_val(p, st.atan2_ref(&cct));
-        let a = Float::with_val(p, &s * &root);
-        let b = Float::with_val(p, &c * &u);
-        let q1 = Float::with_val(p, &a * &sin0) * 2u32 + Float::with_val(p, &b * &phi0) * 2u32;
-        let inner = if brdf {
-            let cos0 = Float::with_val(p, &cct / &d);
-            let q2 = Float::with_val(p, &a * &a) * (Float::with_val(p, &sin0 * &cos0) + &phi0)
-                + Float::with_val(p, &a * &b) * &sin0 * 4u32
-                + Float::with_val(p, &b * &b) * &phi0 * 2u32;
-            (Float::with_val(p, q2 * &u) * 2u32 - Float::with_val(p, &c * &q1)) * 4u32
-        } else {
-            q1 * 4u32
-        };
-        let un1 = Float::with_val(p, (&u).pow(Float::with_val(p, n - 1u32)));
-        un1 * inner * &s * st / 4u32
-    };
-    let zero = Float::with_val(p, 0);
-    // The band is a fraction of E that vanishes as α → 0; the tolerance is relative to E, of
-    // which the closed part and a first pass give the size.
-    let scale = {
-        let rough = gauss_legendre_mp(&g, &zero, &pi, 8, p, 8).value;
-        Float::with_val(p, &full + rough.abs())
-    };
-    let tol = scale >> p.saturating_sub(12);
-    // u^(n−1) at a node whose u is within an ulp is within |n − 1| ulps (and a few more for the
-    // rest): the rounding floor of every panel.
-    let noise = n.to_f64().abs().min(f64::from(u32::MAX / 8)) as u32 * 4 + 32;
-    let q = gauss_legendre_adaptive(&g, &zero, &pi, panel_order(p), p, &tol, noise, 1 << 12);
-    let total = Float::with_val(p, &full + &q.value);
-    if !total.is_finite() {
-        return Err(Error::Quadrature {
+    let band = Band::new(brdf, &s, &c, n, p);
+    let disk_band = band.map(|b| CBall::from_ball(&b.with_prec(64)));
+    // Folded at π/2 and θ = (π/2)·τ over τ ∈ [0, 1]: the rule's ends are exact, π is a ball
+    // inside the integrand.
+    let half_pi = pi.mul_pow2(-1);
+    let half_pi_z = CBall::from_ball(&half_pi.with_prec(64));
+    let f = |tau: &Ball| band.folded(&tau.mul(&half_pi)).mul(&half_pi);
+    let fz = |tau: &CBall| disk_band.folded(&tau.mul(&half_pi_z)).mul(&half_pi_z);
+    // The tolerance is relative to E, whose size the f64 route gives well enough to steer.
+    let scale = Float::with_val(
+        p,
+        h_frame_f64(lobe, n.mid_ref().to_f64(), alpha.mid_ref().to_f64()).abs(),
+    )
+    .max(&Float::with_val(p, full.mid_ref().abs_ref()));
+    // 2^(24 − p) of E: the Ziv loop's precision already carries ten guard digits and 24 bits
+    // over the digits asked for, so the decision keeps some 30 bits of them.
+    let tol = scale >> p.saturating_sub(24).max(24);
+    let (zero, one) = (Float::with_val(p, 0), Float::with_val(p, 1));
+    let q = gauss_legendre_certified(&f, &fz, &zero, &one, p, &tol, 1 << 12);
+    let band_ball = Ball::new(q.value, Mag::from_float(&q.error));
+    finite(full.add(&band_ball))
+}
+
+fn finite(e: Ball) -> Result<Ball> {
+    if e.is_finite() {
+        Ok(e)
+    } else {
+        Err(Error::Quadrature {
             part: "half-vector",
-            source: NotConverged {
-                evaluations: q.evaluations,
-            },
-        });
+            source: NotConverged { evaluations: 0 },
+        })
     }
-    let rounding = ((Float::with_val(p, total.abs_ref()) + full_size) * weight) >> p;
-    Ok((total, q.error + rounding))
+}
+
+/// The clipped band's integrand in θ ∈ [0, π], with its constants in one arithmetic (real balls
+/// at the nodes, disks for the ellipse bounds).
+///
+/// With v = −s·cos θ: 1 + v = (1 − s) + 2s·sin²(θ/2) and 1 − v = (1 − s) + 2s·cos²(θ/2) (no
+/// cancellation near grazing light, where 1 − s = c²/(1 + s) is tiny), u = √((1 + v)/2),
+/// sin φ₀ = sin θ/√(1 − v²), cos φ₀ = c·cos θ/√(1 − v²), and the integrand
+/// u^(n−1)·inner·s·sin θ/4, analytic on [0, π] with its nearest singularities (the zeros of
+/// 1 ± v) about cos α off the ends. φ₀ = atan2(sin θ, c·cos θ) is taken in one of three forms
+/// that agree on the real line, chosen by the real parts θ's ball or disk covers:
+/// π/2 − atan(c·cot θ) where they stay inside (0, π) — analytic on that whole strip, since
+/// c·cot θ is imaginary only on Re θ ∈ {0, π/2, π} and there of modulus below 1 at π/2 — and,
+/// on a piece that reaches an end, the half-angle forms (c²cos²θ + sin²θ = 1 − v²)
+/// 2·atan(sin θ/(√(1 − v²) + c cos θ)) near 0 and π − 2·atan(sin θ/(√(1 − v²) − c cos θ)) near
+/// π. (The middle form matters at grazing light, where the half-angle quotient of two nearly
+/// equal disks would lose all its bits.)
+struct Band<T> {
+    brdf: bool,
+    s: T,
+    c: T,
+    one_minus_s: T,
+    two_s: T,
+    n_minus_one: T,
+    pi: T,
+    half_pi: T,
+}
+
+impl Band<Ball> {
+    fn new(brdf: bool, s: &Ball, c: &Ball, n: &Ball, p: u32) -> Band<Ball> {
+        let one = Ball::exact(Float::with_val(p, 1));
+        let pi = Ball::pi(p);
+        Band {
+            brdf,
+            s: s.clone(),
+            c: c.clone(),
+            one_minus_s: c.mul(c).div(&s.add(&one)),
+            two_s: s.mul_pow2(1),
+            n_minus_one: n.sub(&one),
+            half_pi: pi.mul_pow2(-1),
+            pi,
+        }
+    }
+
+    fn map<T>(&self, f: impl Fn(&Ball) -> T) -> Band<T> {
+        Band {
+            brdf: self.brdf,
+            s: f(&self.s),
+            c: f(&self.c),
+            one_minus_s: f(&self.one_minus_s),
+            two_s: f(&self.two_s),
+            n_minus_one: f(&self.n_minus_one),
+            pi: f(&self.pi),
+            half_pi: f(&self.half_pi),
+        }
+    }
+}
+
+impl<T: Enclosure> Band<T> {
+    /// g(θ) + g(π − θ) for θ ∈ [0, π/2]: the band folded at π/2, so that both ends' near
+    /// singularities sit at θ = 0, where floats resolve them (near π an ulp is 2^(−p+2), and at
+    /// grazing light the singularity is closer than that).
+    fn folded(&self, th: &T) -> T {
+        self.at(th, false).add(&self.at(th, true))
+    }
+
+    /// g(θ), or g(π − θ) when `reflected`: sin((π − θ)/2) = cos(θ/2) and cos((π − θ)/2) =
+    /// sin(θ/2), exactly, so π − θ is never formed.
+    fn at(&self, th: &T, reflected: bool) -> T {
+        let half = th.mul_pow2(-1);
+        let (sh, ch) = if reflected {
+            (half.cos(), half.sin())
+        } else {
+            (half.sin(), half.cos())
+        };
+        let st = sh.mul(&ch).mul_pow2(1);
+        let (sh2, ch2) = (sh.mul(&sh), ch.mul(&ch));
+        let ct = ch2.sub(&sh2);
+        let one_plus_v = sh2.mul(&self.two_s).add(&self.one_minus_s);
+        let one_minus_v = ch2.mul(&self.two_s).add(&self.one_minus_s);
+        let u = one_plus_v.mul_pow2(-1).sqrt();
+        let root = one_minus_v.mul_pow2(-1).sqrt();
+        // √((1 + v)(1 − v)) = 2·u·root: one product instead of a square root of one.
+        let d = u.mul(&root).mul_pow2(1);
+        let cct = self.c.mul(&ct);
+        let sin0 = st.div(&d);
+        let (lo, hi) = match th.re_range() {
+            (lo, hi) if reflected => (std::f64::consts::PI - hi, std::f64::consts::PI - lo),
+            range => range,
+        };
+        let phi0 = if lo > 0.0 && hi < std::f64::consts::PI {
+            self.half_pi.sub(&cct.div(&st).atan())
+        } else if (lo + hi) / 2.0 <= std::f64::consts::FRAC_PI_2 {
+            // √(cct² + st²) = √(1 − v²) = d: atan2 by the half-angle forms.
+            st.div(&d.add(&cct)).atan().mul_pow2(1)
+        } else {
+            self.pi.sub(&st.div(&d.sub(&cct)).atan().mul_pow2(1))
+        };
+        let a = self.s.mul(&root);
+        let b = self.c.mul(&u);
+        let q1 = a.mul(&sin0).add(&b.mul(&phi0)).mul_pow2(1);
+        let inner = if self.brdf {
+            let cos0 = cct.div(&d);
+            let q2 = a
+                .mul(&a)
+                .mul(&sin0.mul(&cos0).add(&phi0))
+                .add(&a.mul(&b).mul(&sin0).mul_pow2(2))
+                .add(&b.mul(&b).mul(&phi0).mul_pow2(1));
+            u.mul(&q2).mul_pow2(1).sub(&self.c.mul(&q1)).mul_pow2(2)
+        } else {
+            q1.mul_pow2(2)
+        };
+        let un1 = u.ln().mul(&self.n_minus_one).exp();
+        un1.mul(&inner).mul(&self.s).mul(&st).mul_pow2(-2)
+    }
 }
 
 /// E(α) over the half vector in f64 — the same closed part and θ-integrand as [`h_frame`], by
@@ -188,14 +285,6 @@ pub fn h_frame_f64(lobe: Lobe, n: f64, alpha: f64) -> f64 {
     };
     let q = crate::numeric::quadrature::gauss_kronrod(&g, 0.0, pi, 1e-14, 100_000);
     full + q.value
-}
-
-/// The Gauss–Legendre panel order at `prec` bits. Bisection towards a singularity at distance d
-/// off an end leaves panels [h, 2h] that see it at about 1.5 half-widths, where the k-point
-/// rule's error is about 5.8^(−2k): k = prec/3 settles such a panel at prec bits, so the graded
-/// mesh ends after log₂(π/d) levels (with prec/6 it never quite did, at n < 0 near grazing).
-fn panel_order(prec: u32) -> usize {
-    (prec as usize / 3).clamp(12, 160)
 }
 
 /// E(α) as the double integral over V, with the quadratures' error claim. Also serves the

@@ -4,6 +4,7 @@
 use rug::Float;
 
 use super::{Error, Result};
+use crate::numeric::Ball;
 use crate::numeric::quadrature::{NotConverged, Quadrature, agrees};
 
 /// ∫ₓ¹ t^m dt = (1 − x^(m+1))/(m+1), as −expm1((m+1)·ln x)/(m+1) (and −ln x at m = −1).
@@ -18,6 +19,17 @@ pub(super) fn power_tail(x: &Float, m: &Float) -> Float {
         return -lx;
     }
     -Float::with_val(p, Float::with_val(p, &lx * &m1).exp_m1()) / m1
+}
+
+/// [`power_tail`] on balls, for x > 0: every m in the ball and x in its ball at once.
+pub(super) fn power_tail_ball(x: &Ball, m: &Ball) -> Ball {
+    let p = x.prec();
+    let m1 = m.add(&Ball::exact(Float::with_val(p, 1)));
+    let lx = x.ln();
+    if m1.mid_ref().is_zero() && m1.rad().is_zero() {
+        return lx.neg();
+    }
+    lx.mul(&m1).expm1().neg().div(&m1)
 }
 
 /// A quadrature result is usable when its error claim is small against the whole E it joins

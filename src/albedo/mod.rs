@@ -35,7 +35,7 @@ use rug::float::Constant;
 use serde::Serialize;
 
 use crate::lobe::Lobe;
-use crate::numeric::{Interval, round_to_digits};
+use crate::numeric::{Ball, Interval, round_to_digits};
 pub use error::{Error, Result};
 
 /// α in degrees as radians at `prec` bits, within 3·2^(−prec) relative (three roundings to
@@ -205,9 +205,19 @@ pub fn table(
         return Err(Error::DigitsOutOfRange(digits));
     }
     lobe.check_domain(n)?;
-    let value = |nf: &Float, alpha: &Float| match route {
-        Route::Default => single(lobe, nf, alpha),
-        Route::CrossCheck => both(lobe, nf, alpha),
+    // E(α) at the exponent n exactly, at precision p, for α given in degrees.
+    let value = |p: u32, deg: f64| -> Result<Interval> {
+        let blinn = matches!(lobe, Lobe::BlinnPhong | Lobe::BlinnPhongBrdf);
+        if blinn && route == Route::Default {
+            // Balls all through: n's rounding and α's are in the radius.
+            let e = blinn::h_frame_ball(lobe, &Ball::rational(n, p), &radians_ball(deg, p))?;
+            return Ok(e.to_interval());
+        }
+        let alpha = radians(deg, p + ALPHA_GUARD);
+        at_exponent(n, p, |nf| match route {
+            Route::Default => single(lobe, nf, &alpha),
+            Route::CrossCheck => both(lobe, nf, &alpha),
+        })
     };
     // E(0), the same for every angle, once per precision the Ziv loops ask for.
     let normal = PerPrecision::default();
@@ -218,11 +228,7 @@ pub fn table(
         }
         // Both Ziv loops ask for E(α) at the same precisions: computed once per precision.
         let oblique = PerPrecision::default();
-        let energy = |p: u32| {
-            oblique.get(p, || {
-                value(&Float::with_val(p, n), &radians(deg, p + ALPHA_GUARD))
-            })
-        };
+        let energy = |p: u32| oblique.get(p, || value(p, deg));
         let mut agreement = None;
         let e = round_to_digits::<Error, _>(digits, 8, |p| {
             let a = energy(p)?;
@@ -236,9 +242,7 @@ pub fn table(
         })?;
         let r = round_to_digits::<Error, _>(digits, 8, |p| {
             // E(0) is closed form on every route.
-            let e0 = normal.get(p, || {
-                single(lobe, &Float::with_val(p, n), &Float::with_val(p, 0))
-            })?;
+            let e0 = normal.get(p, || value(p, 0.0))?;
             Ok(energy(p)?.div(&e0))
         })?;
         rows.push(Row {
@@ -249,6 +253,44 @@ pub fn table(
         });
     }
     Ok(rows)
+}
+
+/// α in degrees as a ball at `prec` + 64 bits that contains π·d/180 for d the
+/// angle as typed (see [`radians`]): π's enclosure times the exact rational.
+///
+/// ```
+/// use brdfnorm::albedo::radians_ball;
+/// use rug::{Float, float::Constant};
+/// let a = radians_ball(30.0, 100);
+/// assert!(a.contains(&(Float::with_val(400, Constant::Pi) / 6u32)));
+/// ```
+pub fn radians_ball(deg: f64, prec: u32) -> Ball {
+    let p = prec + ALPHA_GUARD;
+    match format!("{deg}").parse::<crate::lobe::Exponent>() {
+        Ok(typed) => Ball::pi(p).mul(&Ball::rational(&(typed.value().clone() / 180u32), p)),
+        Err(_) => Ball::entire(p),
+    }
+}
+
+/// f at the exponent n exactly, from f at floats of `prec` bits: f(n) itself when n is one, and
+/// otherwise the hull of f(n↓).hi and f(n↑).lo — E(α) is non-increasing in n for every lobe and
+/// angle, since each integrand is a power uⁿ of some u ∈ [0, 1] times a weight ≥ 0 on a domain
+/// that does not depend on n. So a rational such as 1/3 is carried exactly, not rounded.
+fn at_exponent(
+    n: &rug::Rational,
+    prec: u32,
+    f: impl Fn(&Float) -> Result<Interval>,
+) -> Result<Interval> {
+    let (down, _) = Float::with_val_round(prec, n, rug::float::Round::Down);
+    if down == *n {
+        return f(&down);
+    }
+    let (up, _) = Float::with_val_round(prec, n, rug::float::Round::Up);
+    let (at_down, at_up) = (f(&down)?, f(&up)?);
+    Ok(Interval::from_ends(
+        at_up.lo().clone(),
+        at_down.hi().clone(),
+    ))
 }
 
 /// Enclosures memoized by working precision, for values two Ziv loops (or several angles) ask

@@ -566,6 +566,48 @@ impl Ball {
         Ball::new(mid, rad)
     }
 
+    /// sin x: |sin′| ≤ 1, so the radius grows by at most r.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// assert!(Ball::pi(64).sin().contains(&Float::with_val(64, 0)));
+    /// ```
+    pub fn sin(&self) -> Ball {
+        self.contracting(nearest(self.prec(), self.mid.sin_ref()))
+    }
+
+    /// cos x: |cos′| ≤ 1.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// assert!(Ball::pi(64).cos().contains(&Float::with_val(64, -1)));
+    /// ```
+    pub fn cos(&self) -> Ball {
+        self.contracting(nearest(self.prec(), self.mid.cos_ref()))
+    }
+
+    /// atan x: |atan′| = 1/(1 + x²) ≤ 1.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let q = Ball::exact(Float::with_val(64, 1)).atan().mul_pow2(2);
+    /// assert!(q.contains(&Float::with_val(300, rug::float::Constant::Pi)));
+    /// ```
+    pub fn atan(&self) -> Ball {
+        self.contracting(nearest(self.prec(), self.mid.atan_ref()))
+    }
+
+    /// f(m ± r) for an f with |f′| ≤ 1 everywhere, from f(m) rounded to nearest: radius r + err.
+    fn contracting(&self, (mid, err): (Float, Mag)) -> Ball {
+        if !self.is_finite() {
+            return Ball::entire(self.prec());
+        }
+        Ball::new(mid, self.rad.add(&err))
+    }
+
     /// ln x, for x > 0; the whole line if the ball reaches 0 or below.
     ///
     /// ```

@@ -2,6 +2,7 @@
 
 mod ball;
 pub mod binary;
+mod complex_ball;
 mod decimal;
 mod error;
 mod interval;
@@ -12,6 +13,7 @@ pub mod quadrature;
 pub mod ziv_rounding;
 
 pub use ball::Ball;
+pub use complex_ball::{CBall, Enclosure};
 pub use decimal::{Decimal, Digits, decide, exact_float, round_to_digits};
 pub use error::Error;
 pub use interval::Interval;

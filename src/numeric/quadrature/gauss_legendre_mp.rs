@@ -11,7 +11,7 @@ use super::orthopoly::{
     EnclosedRoot, Legendre, RootFinder, disjoint, enclose_root, refine_root, three_orders,
 };
 use super::tanh_sinh::Quadrature;
-use crate::numeric::Ball;
+use crate::numeric::{Ball, CBall, Mag};
 
 /// Nodes and weights (xᵢ, wᵢ) on [−1, 1].
 pub type Nodes = super::node_cache::Nodes;
@@ -412,30 +412,184 @@ pub fn gauss_legendre_bounded(
     ellipse: &Ellipse,
     target_bits: u32,
 ) -> Quadrature {
-    use crate::numeric::Interval;
     let k = k.max(1);
     let (a, b) = (Float::with_val(prec, a), Float::with_val(prec, b));
     let sum = apply_ball(f, &a, &b, &gauss_legendre_nodes_enclosed(k, prec));
-    let truncation = if ellipse.rho > 1 {
-        let rho = Interval::rational(&ellipse.rho, 64);
-        let one = Interval::point(Float::with_val(64, 1));
-        let rho2 = rho.mul(&rho);
-        let k_exp = Interval::point(Float::with_val(64, 2 * k as u64));
-        let denom = one
-            .sub(&rho2.recip())
-            .mul(&rho.pow(&k_exp))
-            .mul(&Interval::point(Float::with_val(64, 15)));
-        // |b − a| and M rounded up: the bound may only grow.
-        let (lo, hi) = if a <= b { (&a, &b) } else { (&b, &a) };
-        let width = Float::with_val_round(prec, hi - lo, rug::float::Round::Up).0;
-        let half_width = Interval::point(width).mul_pow2(-1);
-        let m = Float::with_val_round(64, &ellipse.max_abs, rug::float::Round::Up).0;
-        let bound = half_width.mul(&Interval::point(m).mul_pow2(6)).div(&denom);
-        bound.hi().clone()
-    } else {
-        Float::with_val(64, rug::float::Special::Infinity)
-    };
+    // |b − a| rounded up: the bound may only grow.
+    let (lo, hi) = if a <= b { (&a, &b) } else { (&b, &a) };
+    let width = Float::with_val_round(prec, hi - lo, rug::float::Round::Up).0;
+    let truncation = ellipse_truncation(&(width >> 1u32), &ellipse.max_abs, &ellipse.rho, k);
     bounded(&sum, &truncation, k, target_bits)
+}
+
+/// The Bernstein-ellipse bound h·64M/(15(1 − ρ⁻²)ρ^(2k)) of the k-point rule on a panel of
+/// half-width h (both h and M upper bounds), in interval arithmetic and rounded up; +∞ for
+/// ρ ≤ 1.
+fn ellipse_truncation(half_width: &Float, max_abs: &Float, rho: &rug::Rational, k: usize) -> Float {
+    use crate::numeric::Interval;
+    if *rho <= 1 {
+        return Float::with_val(64, rug::float::Special::Infinity);
+    }
+    let rho = Interval::rational(rho, 64);
+    let one = Interval::point(Float::with_val(64, 1));
+    let k_exp = Interval::point(Float::with_val(64, 2 * k as u64));
+    let denom = one
+        .sub(&rho.mul(&rho).recip())
+        .mul(&rho.pow(&k_exp))
+        .mul(&Interval::point(Float::with_val(64, 15)));
+    let up = |x: &Float| Interval::point(Float::with_val_round(64, x, rug::float::Round::Up).0);
+    let bound = up(half_width).mul(&up(max_abs).mul_pow2(6)).div(&denom);
+    bound.hi().clone()
+}
+
+/// The Bernstein ellipses tried on each panel of [`gauss_legendre_certified`], as ρ = num/den
+/// with ρ + 1/ρ = (num² + den²)/(num·den): wide ones for panels far from a singularity, narrow
+/// ones next to it.
+const RHOS: [(u64, u64); 4] = [(8, 1), (4, 1), (2, 1), (3, 2)];
+
+/// The rule orders tried on each panel: a few, so that their enclosed nodes are cached.
+const ORDERS: [usize; 9] = [8, 12, 16, 24, 32, 48, 64, 96, 128];
+
+/// ∫ₐᵇ f with a proven bound, for f analytic near [a, b]: Gauss–Legendre panels with the
+/// Bernstein-ellipse bound, |f| bounded on each ellipse by evaluating f on a disk that contains
+/// it — Petras' algorithm, as in Arb's `acb_calc_integrate`.
+///
+/// On a panel of centre c and half-width h, f is evaluated (`fz`, on [`CBall`]s at 64 bits) on
+/// the disk of radius h(ρ + 1/ρ)/2 about c, which contains the ellipse E_ρ mapped onto the
+/// panel. A finite result proves f analytic on the disk (every operation was applied where it
+/// is analytic) and gives M ≥ |f| there, so the k-point rule is within
+/// h·64M/(15(1 − ρ⁻²)ρ^(2k)) of the panel's integral. The widest ρ of {8, 4, 2, 3/2} whose disk
+/// is analytic and whose bound meets the panel's share of `tol` (proportional to its width) with
+/// one of the orders {8, …, 64} is used, with the fewest nodes that do, the rule itself evaluated on real balls (`f`) at the enclosed nodes
+/// ([`gauss_legendre_nodes_enclosed`]) at `prec` bits. A panel on which 2hM already meets the
+/// share counts as 0 ± 2hM (|∫| ≤ 2h·sup|f|); a panel that meets it in no way is bisected. After
+/// `max_panels` panels the rest are bounded by 2hM (∞ where no disk was analytic) and the result
+/// is marked not converged — its error still a bound.
+///
+/// `f` and `fz` must be the same function on the real line (one formula written once over
+/// [`crate::numeric::Enclosure`] serves both). The claim is [`super::Claim::Bound`]: the sum of
+/// the panels' truncation bounds and the radius of the balls' sum.
+///
+/// ```
+/// use brdfnorm::numeric::quadrature::{Claim, gauss_legendre_certified};
+/// use brdfnorm::numeric::{Ball, CBall, Enclosure};
+/// use rug::Float;
+/// // ∫₀¹ dt/(1 + 25t²) = atan(5)/5: poles at ±i/5, close to the interval.
+/// fn runge<T: Enclosure>(t: &T) -> T {
+///     let one = T::constant(&Ball::exact(Float::with_val(64, 1)));
+///     let c = T::constant(&Ball::exact(Float::with_val(64, 25)));
+///     one.div(&one.add(&c.mul(&t.mul(t))))
+/// }
+/// let p = 200;
+/// let (zero, one) = (Float::with_val(p, 0), Float::with_val(p, 1));
+/// let tol = Float::with_val(p, 1) >> 180u32;
+/// let q = gauss_legendre_certified(&runge::<Ball>, &runge::<CBall>, &zero, &one, p, &tol, 1000);
+/// let exact = Float::with_val(p + 64, Float::with_val(p + 64, 5).atan()) / 5u32;
+/// assert!(q.converged && q.claim == Claim::Bound && q.error < 1e-54);
+/// assert!(Float::with_val(p + 64, &q.value - &exact).abs() <= q.error);
+/// ```
+pub fn gauss_legendre_certified(
+    f: &(dyn Fn(&Ball) -> Ball + Sync),
+    fz: &dyn Fn(&CBall) -> CBall,
+    a: &Float,
+    b: &Float,
+    prec: u32,
+    tol: &Float,
+    max_panels: usize,
+) -> Quadrature {
+    use rug::float::Round;
+    const DISK_PREC: u32 = 64;
+    let (a, b) = (Float::with_val(prec, a), Float::with_val(prec, b));
+    let whole = Float::with_val(prec, &b - &a).abs();
+    let mut sum = Ball::exact(Float::with_val(prec, 0));
+    let mut truncation = Float::with_val(64, 0);
+    let mut evaluations = 0u64;
+    let mut converged = true;
+    let mut panels = 0usize;
+    let mut stack = vec![(a, b)];
+    while let Some((lo, hi)) = stack.pop() {
+        let half = Float::with_val_round(prec, &hi - &lo, Round::Up).0 >> 1u32;
+        let share = if whole.is_zero() {
+            tol.clone()
+        } else {
+            Float::with_val(prec, tol * Float::with_val(prec, &hi - &lo).abs()) / &whole
+        };
+        // The disk's centre at 64 bits, its rounding added to the radius.
+        let centre = Ball::exact(lo.clone())
+            .add(&Ball::exact(hi.clone()))
+            .mul_pow2(-1);
+        let centre = centre.with_prec(DISK_PREC);
+        let h = Mag::from_float(&half);
+        // (panel bound 2hM if negligible, else (k, truncation bound)), the fewest nodes.
+        let mut best: Option<(usize, Float)> = None;
+        let mut crude: Option<Float> = None;
+        for &(num, den) in &RHOS {
+            let reach = Mag::from_u64(num * num + den * den)
+                .div(&Mag::from_u64(2 * num * den))
+                .mul(&h)
+                .add(&centre.rad());
+            let disk = CBall::new(centre.mid(), Float::with_val(DISK_PREC, 0), reach);
+            let m = fz(&disk).abs_upper();
+            evaluations += 1;
+            if !m.is_finite() {
+                continue;
+            }
+            let m = m.to_float();
+            let whole_panel = Float::with_val_round(64, &m * &half, Round::Up).0 << 1u32;
+            if crude.as_ref().is_none_or(|c| whole_panel < *c) {
+                crude = Some(whole_panel.clone());
+            }
+            if whole_panel <= share {
+                best = Some((0, whole_panel));
+                break;
+            }
+            let rho = rug::Rational::from((num, den));
+            if let Some((k, t)) = ORDERS
+                .iter()
+                .map(|&k| (k, ellipse_truncation(&half, &m, &rho, k)))
+                .find(|(_, t)| *t <= share)
+            {
+                // The widest ellipse that meets the share: a narrower one needs more nodes
+                // unless |f| grows faster than ρ^(2k) falls, which the lobes' bands do not.
+                best = Some((k, t));
+                break;
+            }
+        }
+        panels += 1;
+        if std::env::var("DBG2").is_ok() {
+            eprintln!(
+                "[{:e}, {:e}] best {:?} crude {:?} share {:e}",
+                lo.to_f64(),
+                hi.to_f64(),
+                best.as_ref().map(|(k, t)| (*k, t.to_f64())),
+                crude.as_ref().map(|c| c.to_f64()),
+                share.to_f64()
+            );
+        }
+        match best {
+            Some((0, bound)) => truncation += bound,
+            Some((k, bound)) => {
+                let nodes = gauss_legendre_nodes_enclosed(k, prec);
+                sum = sum.add(&apply_ball(f, &lo, &hi, &nodes));
+                truncation += bound;
+                evaluations += k as u64;
+            }
+            None if panels + stack.len() < max_panels => {
+                let mid = Float::with_val(prec, &lo + &hi) / 2u32;
+                stack.push((mid.clone(), hi));
+                stack.push((lo, mid));
+            }
+            None => {
+                converged = false;
+                truncation +=
+                    crude.unwrap_or_else(|| Float::with_val(64, rug::float::Special::Infinity));
+            }
+        }
+    }
+    let mut q = bounded(&sum, &truncation, 0, 0);
+    q.evaluations = evaluations;
+    q.converged = converged && q.error.is_finite();
+    q
 }
 
 /// ∫ₐᵇ p for a polynomial p of degree ≤ `degree`, with the ⌈(degree + 1)/2⌉-point rule, which

@@ -21,8 +21,8 @@ pub use gauss_laguerre_mp::{
 };
 pub use gauss_legendre_mp::{
     Ellipse, enclose_legendre_root, gauss_legendre_adaptive, gauss_legendre_bounded,
-    gauss_legendre_mp, gauss_legendre_nodes_enclosed, gauss_legendre_nodes_mp,
-    gauss_legendre_poly_mp, legendre_p_ball,
+    gauss_legendre_certified, gauss_legendre_mp, gauss_legendre_nodes_enclosed,
+    gauss_legendre_nodes_mp, gauss_legendre_poly_mp, legendre_p_ball,
 };
 pub use monte_carlo::{Sampling, hemisphere_monte_carlo};
 pub use node_cache::EnclosedNodes;
