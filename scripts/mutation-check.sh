@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Mutation check of the rounding decision, the enclosures (intervals, and balls with their radius
-# arithmetic), the certificate checker and the interval route's prover and checker: each mutant
+# Mutation check of the rounding decision, the enclosures (intervals, balls with their radius
+# arithmetic, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
 # below weakens one line of the source; the tests named must fail on every one. The tree is restored after each mutant (and on exit), so the
 # check never leaves a mutated file behind.
 #
@@ -157,6 +157,38 @@ MUTANTS=(
     '            let term = y_j.mul_exact(c);'
     '            let term = Ball::exact(y_j.mid()).mul_exact(c);'
     'enclosed_nodes'
+  'src/numeric/complex_ball.rs'
+    '            .add(&abs_up(&o.mid).mul(&self.rad))'
+    '            .add(&Mag::ZERO)'
+    'certified_quadrature'
+  'src/numeric/complex_ball.rs'
+    '        let slope = Mag::from_u64(1).div(&lower.sqrt_lower().mul_lower(&Mag::from_u64(2)));'
+    '        let slope = Mag::from_u64(1).div(&lower.sqrt_lower().mul_lower(&Mag::from_u64(8)));'
+    'certified_quadrature'
+  'src/numeric/complex_ball.rs'
+    '        re_right || Mag::from_float_lower(self.mid.imag()) > self.rad'
+    '        true'
+    'certified_quadrature'
+  'src/numeric/complex_ball.rs'
+    '        Mag::from_u64(1).add(&y.expm1().mul(&Mag::pow2(-1)))'
+    '        Mag::from_u64(1)'
+    'certified_quadrature'
+  'src/numeric/complex_ball.rs'
+    '        let slope = Mag::from_u64(1).div(&lower);'
+    '        let slope = Mag::from_u64(1).div(&lower.mul(&Mag::from_u64(4)));'
+    'certified_quadrature'
+  'src/numeric/complex_ball.rs'
+    '        CBall::from_parts(mid, e_m.mul(&self.rad.expm1()).add(&err))'
+    '        CBall::from_parts(mid, e_m.mul(&self.rad).add(&err))'
+    'certified_quadrature'
+  'src/numeric/quadrature/gauss_legendre_mp.rs'
+    '            if whole_panel <= share {'
+    '            if true {'
+    'certified_quadrature'
+  'src/albedo/blinn.rs'
+    '            (half.cos(), half.sin())'
+    '            (half.sin(), half.cos())'
+    'albedo'
   'src/numeric/decimal.rs'
     '    let dist = inside.min(below);'
     '    let dist = inside;'
