@@ -64,7 +64,8 @@ pub fn h_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
 pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball) -> Result<Ball> {
     let p = n.prec();
     let brdf = lobe == Lobe::BlinnPhongBrdf;
-    let (s, c) = (alpha.sin(), alpha.cos());
+    // At n's precision: α may carry more bits, which the rest need not pay for.
+    let (s, c) = (alpha.sin().with_prec(p), alpha.cos().with_prec(p));
     let one = Ball::exact(Float::with_val(p, 1));
     let pi = Ball::pi(p);
     let u_hi = s.add(&one).mul_pow2(-1).sqrt();

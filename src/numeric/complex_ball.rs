@@ -60,14 +60,15 @@ where
     (v, err)
 }
 
-/// An upper bound of |z|: MPC's modulus rounded up, at 64 bits.
+/// An upper bound of |z|: |Re z| + |Im z| rounded up (within √2 of |z|, and without the
+/// hypotenuse, which would cost more than the operation it bounds).
 fn abs_up(z: &Complex) -> Mag {
-    Mag::from_float(&Float::with_val_round(64, z.abs_ref(), Round::Up).0)
+    Mag::from_float(z.real()).add(&Mag::from_float(z.imag()))
 }
 
-/// A lower bound of |z|: MPC's modulus rounded down, at 64 bits.
+/// A lower bound of |z|: max(|Re z|, |Im z|) rounded down.
 fn abs_down(z: &Complex) -> Mag {
-    Mag::from_float_lower(&Float::with_val_round(64, z.abs_ref(), Round::Down).0)
+    Mag::from_float_lower(z.real()).max(Mag::from_float_lower(z.imag()))
 }
 
 impl CBall {
