@@ -13,8 +13,9 @@
 //! - `blinn-phong`: proved for n ≥ 0 (flat at n = 0) and refuted for n < 0, by a single
 //!   crossing in u = N·H: E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du with D ≥ 0 below u₀ = 1/√2 and
 //!   ≤ 0 above; the evidence is, where refuted, a certified counterexample from the interval
-//!   route ([`super::branch_and_bound`]), and where proved an estimate (both computations, whose
-//!   quadrature bounds are estimates) of E(30°)/E(0) in the middle of the range;
+//!   route ([`super::branch_and_bound`]), and where proved E(30°)/E(0) in the middle of the
+//!   range by both computations, labelled an estimate (n and 30° are rounded to the working
+//!   precision outside the enclosure);
 //! - `blinn-phong-brdf`: proved for n ≥ 0 (flat at n = 0) and refuted for n < 0, by dominance:
 //!   the mass M_α(t) of N·V dω above N·H = t is at most M₀(t) for every t (the bathtub principle
 //!   with Theorem 5's bound), and E(α) − E(0) = n∫ s^(n−1)(M_α − M₀) ds; the evidence is the same

@@ -49,7 +49,7 @@ pub struct Ball {
 
 /// The bound on |v − x| for v = x rounded to nearest at v's precision, given MPFR's report of the
 /// direction it rounded: 0 if exact, else half an ulp of v, 2^(EXP(v) − p − 1).
-fn rounding_error(v: &Float, dir: Ordering) -> Mag {
+pub(super) fn rounding_error(v: &Float, dir: Ordering) -> Mag {
     if dir == Ordering::Equal {
         return Mag::ZERO;
     }

@@ -28,7 +28,7 @@ use std::cmp::Ordering;
 use rug::float::Round;
 use rug::{Complex, Float};
 
-use super::ball::Ball;
+use super::ball::{Ball, rounding_error};
 use super::mag::Mag;
 
 /// m ± r in the complex plane (module docs); an infinite radius is the whole plane.
@@ -38,17 +38,6 @@ pub struct CBall {
     rad: Mag,
 }
 
-/// ½ulp of a float rounded to nearest, 0 if exact (as for [`Ball`]).
-fn part_error(v: &Float, dir: Ordering) -> Mag {
-    if dir == Ordering::Equal {
-        return Mag::ZERO;
-    }
-    match v.get_exp() {
-        Some(e) => Mag::pow2(i64::from(e) - i64::from(v.prec()) - 1),
-        None => Mag::INFINITY,
-    }
-}
-
 /// `expr` at `prec` bits, both parts rounded to nearest, with a bound on |error|: the sum of the
 /// two parts' half ulps.
 fn nearest<T>(prec: u32, expr: T) -> (Complex, Mag)
@@ -56,7 +45,7 @@ where
     Complex: rug::ops::AssignRound<T, Round = (Round, Round), Ordering = (Ordering, Ordering)>,
 {
     let (v, (a, b)) = Complex::with_val_round(prec, expr, (Round::Nearest, Round::Nearest));
-    let err = part_error(v.real(), a).add(&part_error(v.imag(), b));
+    let err = rounding_error(v.real(), a).add(&rounding_error(v.imag(), b));
     (v, err)
 }
 

@@ -543,8 +543,9 @@ fn albedo_pages() -> Result<Vec<Page>> {
          margin.\n\n\
          What remains open: the route stops at α = 5° (`--from-deg` moves it). Every margin \
          vanishes like α² as α → 0, so the strip (0°, 5°) rests on the theorems alone. The \
-         Blinn–Phong ratios printed above are estimates, since their quadrature bounds are not \
-         proved; the interval route does not use them.\n"
+         Blinn–Phong ratios printed above are labelled estimates: their quadratures now bound \
+         their error, but n and the 30° angle are rounded to the working precision outside the \
+         enclosure. The interval route does not use them.\n"
     );
     let run = crate::albedo::branch_and_bound::prove(
         Lobe::PhongBrdf,
