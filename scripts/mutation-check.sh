@@ -228,5 +228,7 @@ for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   fi
   restore
 done
+# The last build was of a mutant: build the restored tree, so no stale binary is left behind.
+cargo build --release --quiet >/dev/null 2>&1 || true
 echo "mutation-check: $survived of $count mutants survived"
 [ "$survived" -eq 0 ]

@@ -473,3 +473,61 @@ fn prove_max_states_each_range_with_its_evidence() {
         "{err}"
     );
 }
+
+/// A rational exponent is carried exactly, not rounded on the way in: at n = 1/3 the printed
+/// E(0) is the closed form rounded once — 2π/(n + 1) = 3π/2 for phong (the route that brackets
+/// n between its two roundings), and 8π(2^(−n/2) + n)/((n + 2)(n + 4)) for blinn-phong-brdf (the
+/// route that carries n as a ball) — both evaluated here at 400 bits, independently of the table.
+#[test]
+fn a_rational_exponent_is_carried_exactly() {
+    let q = 400;
+    let third = Rational::from((1, 3));
+    let pi = Float::with_val(q, Constant::Pi);
+    let n = Float::with_val(q, &third);
+    let phong = Float::with_val(q, &pi * 3u32) / 2u32;
+    let two_pow = Float::with_val(q, -Float::with_val(q, &n / 2u32)).exp2();
+    let blinn = Float::with_val(q, &pi * 8u32) * Float::with_val(q, two_pow + &n)
+        / (Float::with_val(q, &n + 2u32) * Float::with_val(q, &n + 4u32));
+    for (lobe, exact) in [(Lobe::Phong, phong), (Lobe::BlinnPhongBrdf, blinn)] {
+        for angles in [[0.0, 45.0], [0.0, 89.0]] {
+            let rows = table(lobe, &third, &angles, 25, Route::Default).unwrap();
+            let printed = Float::with_val(q, Float::parse(&rows[0].energy).unwrap());
+            // Both values lie in [1, 10): correctly rounded to 25 significant digits, the
+            // printed value is within half of 10⁻²⁴.
+            assert!((1.0..10.0).contains(&exact.to_f64()));
+            let half_unit = Float::with_val(q, 10).pow(-24i32) / 2u32;
+            let err = Float::with_val(q, &printed - &exact).abs();
+            assert!(
+                err <= half_unit,
+                "{lobe}: {} against {exact:.30}",
+                rows[0].energy
+            );
+            // And the oblique value decided too, its albedo below 1.
+            assert!(
+                rows[1].albedo.starts_with("0."),
+                "{lobe}: {}",
+                rows[1].albedo
+            );
+        }
+    }
+    // The ball route's enclosure at 64 bits holds the values at n = 1/3 itself: E(0) in closed
+    // form, and E(45°) at 400 bits (its radius far below the 64-bit one).
+    use brdfnorm::albedo::{blinn::h_frame_ball, radians_ball};
+    use brdfnorm::numeric::Ball;
+    let lobe = Lobe::BlinnPhongBrdf;
+    let low =
+        |p: u32, deg: f64| h_frame_ball(lobe, &Ball::rational(&third, p), &radians_ball(deg, p));
+    let e0 = low(64, 0.0).unwrap();
+    let exact0 = {
+        let n = Float::with_val(q, &third);
+        let two_pow = Float::with_val(q, -Float::with_val(q, &n / 2u32)).exp2();
+        Float::with_val(q, &pi * 8u32) * Float::with_val(q, two_pow + &n)
+            / (Float::with_val(q, &n + 2u32) * Float::with_val(q, &n + 4u32))
+    };
+    assert!(
+        e0.contains(&exact0),
+        "E(0) at n = 1/3 outside the 64-bit ball"
+    );
+    let (e45, fine) = (low(64, 45.0).unwrap(), low(q, 45.0).unwrap());
+    assert!(fine.rad() < e45.rad() && e45.contains(fine.mid_ref()));
+}

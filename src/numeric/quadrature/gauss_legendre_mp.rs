@@ -556,22 +556,16 @@ pub fn gauss_legendre_certified(
             }
         }
         panels += 1;
-        if std::env::var("DBG2").is_ok() {
-            eprintln!(
-                "[{:e}, {:e}] best {:?} crude {:?} share {:e}",
-                lo.to_f64(),
-                hi.to_f64(),
-                best.as_ref().map(|(k, t)| (*k, t.to_f64())),
-                crude.as_ref().map(|c| c.to_f64()),
-                share.to_f64()
-            );
-        }
+        // The bounds add up rounded up: the total may only grow.
+        let mut add_up = |bound: &Float| {
+            truncation = Float::with_val_round(64, &truncation + bound, Round::Up).0;
+        };
         match best {
-            Some((0, bound)) => truncation += bound,
+            Some((0, bound)) => add_up(&bound),
             Some((k, bound)) => {
                 let nodes = gauss_legendre_nodes_enclosed(k, prec);
                 sum = sum.add(&apply_ball(f, &lo, &hi, &nodes));
-                truncation += bound;
+                add_up(&bound);
                 evaluations += k as u64;
             }
             None if panels + stack.len() < max_panels => {
@@ -581,8 +575,9 @@ pub fn gauss_legendre_certified(
             }
             None => {
                 converged = false;
-                truncation +=
-                    crude.unwrap_or_else(|| Float::with_val(64, rug::float::Special::Infinity));
+                add_up(
+                    &crude.unwrap_or_else(|| Float::with_val(64, rug::float::Special::Infinity)),
+                );
             }
         }
     }
