@@ -62,6 +62,13 @@ fn abs_down(z: &Complex) -> Mag {
 
 impl CBall {
     /// The disk of centre re + i·im and radius r (a non-finite centre is the whole plane).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// let z = CBall::new(Float::with_val(64, 1), Float::with_val(64, -2), Mag::pow2(-10));
+    /// assert!(z.is_finite() && z.re().contains(&Float::with_val(64, 1)));
+    /// ```
     pub fn new(re: Float, im: Float, rad: Mag) -> CBall {
         let prec = re.prec().max(im.prec());
         let mid = Complex::with_val(prec, (re, im));
@@ -143,6 +150,16 @@ impl CBall {
     }
 
     /// The product: |ab − a′b′| ≤ |a|r_b + |b|r_a + r_a r_b.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// // (1 + 2i)(3 − i) = 5 + 5i, on disks of radius 2^(−20) about each factor.
+    /// let a = CBall::new(Float::with_val(64, 1), Float::with_val(64, 2), Mag::pow2(-20));
+    /// let b = CBall::new(Float::with_val(64, 3), Float::with_val(64, -1), Mag::pow2(-20));
+    /// let p = a.mul(&b);
+    /// assert!(p.re().contains(&Float::with_val(64, 5)) && p.im().contains(&Float::with_val(64, 5)));
+    /// ```
     pub fn mul(&self, o: &CBall) -> CBall {
         let (mid, err) = nearest(self.prec().max(o.prec()), &self.mid * &o.mid);
         let rad = abs_up(&self.mid)
@@ -155,6 +172,16 @@ impl CBall {
 
     /// The quotient, |a′/b′ − a/b| ≤ (|a|r_b + |b|r_a)/(|b|(|b| − r_b)); the whole plane when
     /// the divisor's disk may hold 0.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// let one = CBall::from_ball(&Ball::exact(Float::with_val(64, 1)));
+    /// let i = CBall::new(Float::with_val(64, 0), Float::with_val(64, 1), Mag::ZERO);
+    /// // 1/i = −i exactly; 1 over a disk about 0 is the whole plane.
+    /// assert!(one.div(&i).im().contains(&Float::with_val(64, -1)));
+    /// assert!(!one.div(&CBall::new(Float::new(64), Float::new(64), Mag::pow2(-3))).is_finite());
+    /// ```
     pub fn div(&self, o: &CBall) -> CBall {
         let p = self.prec().max(o.prec());
         let b_lo = abs_down(&o.mid);
@@ -186,6 +213,14 @@ impl CBall {
     }
 
     /// Principal √z, for a disk off the cut (else the whole plane): |√′| = 1/(2|√z|).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// // √(−4 + 0.01i) ≈ 2i, just above the cut.
+    /// let z = CBall::new(Float::with_val(64, -4), Float::with_val(64, 0.01), Mag::pow2(-20));
+    /// assert!((z.sqrt().im().mid() - 2u32).abs() < 1e-2);
+    /// ```
     pub fn sqrt(&self) -> CBall {
         let lower = self.abs_lower();
         if !self.off_negative_axis() || lower.is_zero() {
@@ -196,6 +231,16 @@ impl CBall {
     }
 
     /// Principal ln z, for a disk off the cut (else the whole plane): |ln′| = 1/|z|.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// // ln(−1 + 0.001i) ≈ iπ: the disk stays above the cut.
+    /// let z = CBall::new(Float::with_val(64, -1), Float::with_val(64, 1e-3), Mag::pow2(-12));
+    /// let pi = Float::with_val(64, rug::float::Constant::Pi);
+    /// let l = z.ln();
+    /// assert!(l.is_finite() && (l.im().mid() - pi).abs() < 1e-3);
+    /// ```
     pub fn ln(&self) -> CBall {
         let lower = self.abs_lower();
         if !self.off_negative_axis() || lower.is_zero() {
@@ -206,6 +251,13 @@ impl CBall {
     }
 
     /// eᶻ: |eᶻ − eᵐ| ≤ |eᵐ|(eʳ − 1).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// let z = CBall::from_ball(&Ball::exact(Float::with_val(64, 1)));
+    /// assert!(z.exp().re().contains(&Float::with_val(64, 1).exp()));
+    /// ```
     pub fn exp(&self) -> CBall {
         if !self.is_finite() {
             return CBall::entire(self.prec());
@@ -223,17 +275,43 @@ impl CBall {
     }
 
     /// sin z.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// // sin(i) = i·sinh 1.
+    /// let z = CBall::new(Float::with_val(64, 0), Float::with_val(64, 1), Mag::pow2(-30));
+    /// let sinh1 = Float::with_val(64, 1).sinh();
+    /// assert!(z.sin().im().contains(&sinh1));
+    /// ```
     pub fn sin(&self) -> CBall {
         self.analytic(nearest(self.prec(), self.mid.sin_ref()), self.trig_slope())
     }
 
     /// cos z.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// // cos(i) = cosh 1.
+    /// let z = CBall::new(Float::with_val(64, 0), Float::with_val(64, 1), Mag::pow2(-30));
+    /// assert!(z.cos().re().contains(&Float::with_val(64, 1).cosh()));
+    /// ```
     pub fn cos(&self) -> CBall {
         self.analytic(nearest(self.prec(), self.mid.cos_ref()), self.trig_slope())
     }
 
     /// Principal atan z, for a disk off the cuts i·[1, ∞) and −i·[1, ∞) (else the whole plane):
     /// |atan′| = 1/|1 + z²| = 1/(|z − i|·|z + i|) ≤ 1/((|m − i| − r)(|m + i| − r)).
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// // atan 1 = π/4; a disk about i holds a branch point: the whole plane.
+    /// let one = CBall::from_ball(&Ball::exact(Float::with_val(64, 1)));
+    /// assert!(one.atan().re().mul_pow2(2).contains(&Float::with_val(64, rug::float::Constant::Pi)));
+    /// assert!(!CBall::new(Float::new(64), Float::with_val(64, 1), Mag::pow2(-4)).atan().is_finite());
+    /// ```
     pub fn atan(&self) -> CBall {
         let p = self.prec();
         let off_axis = Mag::from_float_lower(self.mid.real()) > self.rad;
