@@ -52,16 +52,20 @@ pub use error::{Error, Result};
 /// assert!(Float::with_val(300, &got - &want).abs() < Float::with_val(300, &want) >> 198u32);
 /// ```
 pub fn radians(deg: f64, prec: u32) -> Float {
-    // Display prints a finite f64 as that shortest decimal, positionally; the exact binary value
-    // stands in only if it could not be read back (it always can).
-    let d = match format!("{deg}").parse::<crate::lobe::Exponent>() {
-        Ok(typed) => typed.value().clone(),
-        Err(_) => match rug::Rational::from_f64(deg) {
-            Some(r) => r,
-            None => return Float::with_val(prec, rug::float::Special::Nan),
-        },
-    };
-    Float::with_val(prec, Float::with_val(prec, Constant::Pi) * &d) / 180u32
+    match typed_degrees(deg) {
+        Some(d) => Float::with_val(prec, Float::with_val(prec, Constant::Pi) * &d) / 180u32,
+        None => Float::with_val(prec, rug::float::Special::Nan),
+    }
+}
+
+/// The angle as typed: the shortest decimal that reads back as `deg`, exactly. Display prints a
+/// finite f64 as that decimal, positionally; the exact binary value stands in only if it could not
+/// be read back (it always can). `None` for a non-finite `deg`.
+fn typed_degrees(deg: f64) -> Option<rug::Rational> {
+    match format!("{deg}").parse::<crate::lobe::Exponent>() {
+        Ok(typed) => Some(typed.value().clone()),
+        Err(_) => rug::Rational::from_f64(deg),
+    }
 }
 
 /// The exponents of the albedo chart, with the one asked for added.
@@ -266,9 +270,9 @@ pub fn table(
 /// ```
 pub fn radians_ball(deg: f64, prec: u32) -> Ball {
     let p = prec + ALPHA_GUARD;
-    match format!("{deg}").parse::<crate::lobe::Exponent>() {
-        Ok(typed) => Ball::pi(p).mul(&Ball::rational(&(typed.value().clone() / 180u32), p)),
-        Err(_) => Ball::entire(p),
+    match typed_degrees(deg) {
+        Some(d) => Ball::pi(p).mul(&Ball::rational(&(d / 180u32), p)),
+        None => Ball::entire(p),
     }
 }
 

@@ -185,7 +185,7 @@ impl CBall {
     pub fn div(&self, o: &CBall) -> CBall {
         let p = self.prec().max(o.prec());
         let b_lo = abs_down(&o.mid);
-        let gap = b_lo.sub_lower(&o.rad);
+        let gap = o.abs_lower();
         if gap.is_zero() || !o.is_finite() || !self.is_finite() {
             return CBall::entire(p);
         }

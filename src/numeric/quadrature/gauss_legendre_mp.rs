@@ -229,7 +229,7 @@ fn apply_ball(
 
 /// The value and error bound of a ball, as a bounded rule reports them: the midpoint, and the
 /// radius plus `truncation` rounded up.
-fn bounded(sum: &Ball, truncation: &Float, evaluations: usize, target_bits: u32) -> Quadrature {
+fn bounded(sum: &Ball, truncation: &Float, evaluations: u64, target_bits: u32) -> Quadrature {
     let prec = sum.prec();
     let error = Float::with_val_round(
         prec,
@@ -244,7 +244,7 @@ fn bounded(sum: &Ball, truncation: &Float, evaluations: usize, target_bits: u32)
     Quadrature {
         value,
         error,
-        evaluations: evaluations as u64,
+        evaluations,
         converged,
         claim: super::Claim::Bound,
     }
@@ -419,7 +419,7 @@ pub fn gauss_legendre_bounded(
     let (lo, hi) = if a <= b { (&a, &b) } else { (&b, &a) };
     let width = Float::with_val_round(prec, hi - lo, rug::float::Round::Up).0;
     let truncation = ellipse_truncation(&(width >> 1u32), &ellipse.max_abs, &ellipse.rho, k);
-    bounded(&sum, &truncation, k, target_bits)
+    bounded(&sum, &truncation, k as u64, target_bits)
 }
 
 /// The Bernstein-ellipse bound h·64M/(15(1 − ρ⁻²)ρ^(2k)) of the k-point rule on a panel of
@@ -544,8 +544,14 @@ pub fn gauss_legendre_certified(
                 break;
             }
             let rho = rug::Rational::from((num, den));
+            // ln of the bound in f64 steers past the orders that cannot meet the share (with a
+            // nat to spare); the bound itself is then evaluated rigorously at the rest.
+            let (ln_rho, ln_share) = ((num as f64 / den as f64).ln(), share.to_f64().ln());
+            let ln_head = (half.to_f64() * m.to_f64() * 64.0 / 15.0).ln()
+                - (1.0 - (-2.0 * ln_rho).exp()).ln();
             if let Some((k, t)) = ORDERS
                 .iter()
+                .filter(|&&k| ln_head - 2.0 * k as f64 * ln_rho <= ln_share + 1.0)
                 .map(|&k| (k, ellipse_truncation(&half, &m, &rho, k)))
                 .find(|(_, t)| *t <= share)
             {
@@ -581,8 +587,7 @@ pub fn gauss_legendre_certified(
             }
         }
     }
-    let mut q = bounded(&sum, &truncation, 0, 0);
-    q.evaluations = evaluations;
+    let mut q = bounded(&sum, &truncation, evaluations, 0);
     q.converged = converged && q.error.is_finite();
     q
 }
@@ -617,7 +622,7 @@ pub fn gauss_legendre_poly_mp(
     let k = (degree / 2 + 1).max(1);
     let (a, b) = (Float::with_val(prec, a), Float::with_val(prec, b));
     let sum = apply_ball(f, &a, &b, &gauss_legendre_nodes_enclosed(k, prec));
-    let mut q = bounded(&sum, &Float::with_val(prec, 0), k, 0);
+    let mut q = bounded(&sum, &Float::with_val(prec, 0), k as u64, 0);
     q.converged = sum.is_finite();
     q
 }

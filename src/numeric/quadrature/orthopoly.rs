@@ -128,13 +128,15 @@ pub(super) fn eval_ball_with_derivative(q: &IntPoly, y: &Ball) -> (Ball, Ball) {
     let blocks = len.div_ceil(m);
     let zero = Ball::exact(Float::with_val(p, 0));
     let (mut acc, mut dacc) = (zero.clone(), zero.clone());
+    // The exponents j = 1…m within a block, as exact floats once, not once per coefficient.
+    let js: Vec<Float> = (1..=m).map(|j| Float::with_val(64, j)).collect();
     for b in (0..blocks).rev() {
         let mut s = Ball::exact(Float::with_val(p, &q.af[b * m]));
         let mut u = zero.clone();
         let block = &q.af[b * m + 1..((b + 1) * m).min(len)];
-        for (j, (c, y_j)) in block.iter().zip(&pows[1..]).enumerate() {
+        for ((c, y_j), j) in block.iter().zip(&pows[1..]).zip(&js) {
             let term = y_j.mul_exact(c);
-            u = u.add(&term.mul_exact(&Float::with_val(64, j + 1)));
+            u = u.add(&term.mul_exact(j));
             s = s.add(&term);
         }
         let r = s.mul_exact(&Float::with_val(64, b * m)).add(&u);
