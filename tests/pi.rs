@@ -2,15 +2,15 @@
 //! evaluation with MPFR's π alone.
 
 use brdfnorm::lobe::{Exponent, Lobe};
-use brdfnorm::numeric::pi::{THRESHOLD_BITS, chudnovsky, pi};
+use brdfnorm::numeric::pi::{THRESHOLD_BITS, chudnovsky, chudnovsky_inv, inv_pi, pi};
 use proptest::prelude::*;
 use rug::Float;
-use rug::float::Constant;
+use rug::float::{Constant, Round};
 
 #[test]
 fn chudnovsky_is_mpfrs_pi_bit_for_bit_at_chosen_precisions() {
     for prec in [
-        2u32, 3, 53, 64, 113, 1000, 4096, 30_000, 30_001, 65_536, 100_000, 333_333,
+        2u32, 3, 53, 64, 113, 1000, 4096, 30_000, 30_001, 65_536, 100_000, 333_333, 1_000_003,
     ] {
         assert_eq!(
             chudnovsky(prec),
@@ -25,11 +25,42 @@ fn chudnovsky_is_mpfrs_pi_bit_for_bit_at_chosen_precisions() {
     }
 }
 
+/// 1/π correctly rounded to `prec` bits from MPFR's π alone: its AGM value rounded down and up
+/// at twice the precision plus 64 bits, each inverted outward, must round alike (they do at
+/// every precision tested; a disagreement fails the test rather than guessing).
+fn mpfr_inv_pi(prec: u32) -> Float {
+    let wp = 2 * prec + 64;
+    let lo = Float::with_val_round(wp, Constant::Pi, Round::Down).0;
+    let hi = Float::with_val_round(wp, Constant::Pi, Round::Up).0;
+    let a = Float::with_val_round(wp, 1 / &hi, Round::Down).0;
+    let b = Float::with_val_round(wp, 1 / &lo, Round::Up).0;
+    let (ra, rb) = (Float::with_val(prec, &a), Float::with_val(prec, &b));
+    assert_eq!(ra, rb, "the reference itself is undecided at {prec} bits");
+    ra
+}
+
+#[test]
+fn the_series_reciprocal_is_mpfrs_inverse_pi_bit_for_bit() {
+    for prec in [2u32, 53, 113, 4096, 30_000, 65_536, 333_333] {
+        assert_eq!(chudnovsky_inv(prec), mpfr_inv_pi(prec), "prec {prec}");
+    }
+    // Both sides of the threshold, through the cache.
+    for prec in [64, THRESHOLD_BITS - 1, THRESHOLD_BITS, THRESHOLD_BITS + 7] {
+        assert_eq!(inv_pi(prec), mpfr_inv_pi(prec), "prec {prec}");
+        assert_eq!(inv_pi(prec), inv_pi(prec));
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
     #[test]
     fn chudnovsky_is_correctly_rounded(prec in 2u32..=100_000) {
         prop_assert_eq!(chudnovsky(prec), Float::with_val(prec, Constant::Pi));
+    }
+
+    #[test]
+    fn inv_pi_is_correctly_rounded(prec in 2u32..=100_000) {
+        prop_assert_eq!(inv_pi(prec), mpfr_inv_pi(prec));
     }
 }
 
