@@ -1,6 +1,6 @@
 //! Correct rounding: the Ziv loop, the decision rule and decimal formatting.
 
-use brdfnorm::numeric::{Decimal, Interval, decide, round_to_digits};
+use brdfnorm::numeric::{Decimal, Interval, decide, round_to_digits, truncated_digits};
 use proptest::prelude::*;
 use rug::{Float, Rational};
 
@@ -159,4 +159,42 @@ fn an_exact_tie_rounds_half_to_even() {
     let eps = Float::with_val(64, 2f64.powi(-50));
     let above = Interval::around(&Float::with_val(64, 0.125 + 2f64.powi(-49)), &eps);
     assert_eq!(decide(&above, 2).unwrap().to_string(), "0.13");
+}
+
+/// MPFR's conversion rounded toward zero, as (negative, digits, exponent): the independent
+/// reference for the exact truncation.
+fn mpfr_truncated(x: &Float, n: usize) -> (bool, String, i64) {
+    let (neg, s, e) = x.to_sign_string_exp_round(10, Some(n), rug::float::Round::Zero);
+    (neg, s, i64::from(e.unwrap()))
+}
+
+proptest! {
+    /// The exact truncation of the ball decision gives MPFR's toward-zero digits, at every
+    /// binary exponent (fractions, integers, numbers far above 10ⁿ) and either sign.
+    #[test]
+    fn truncated_digits_are_mpfrs_toward_zero_digits(
+        mant in any::<i64>().prop_filter("non-zero", |m| *m != 0),
+        shift in -400i32..400, prec in 2u32..300, n in 1usize..120,
+    ) {
+        let x = Float::with_val(prec, mant) << shift;
+        prop_assert_eq!(truncated_digits(&x, n as u64), Some(mpfr_truncated(&x, n)));
+    }
+}
+
+#[test]
+fn truncated_digits_of_long_numbers_split_in_halves_agree_with_mpfr() {
+    // Above 2¹⁷ bits the integer is converted in two halves; 10⁵ digits of π and of 1/3·2⁻⁹⁰⁰⁰
+    // (a long run of one digit, where a lost zero in the lower half would show).
+    let p = 340_000;
+    for x in [
+        Float::with_val(p, rug::float::Constant::Pi),
+        (Float::with_val(p, 1) / 3u32) >> 9000u32,
+        Float::with_val(p, rug::ops::Pow::pow(Float::with_val(p, 10u32), 40_000u32)) + 7u32,
+    ] {
+        assert_eq!(
+            truncated_digits(&x, 100_000),
+            Some(mpfr_truncated(&x, 100_000))
+        );
+    }
+    assert_eq!(truncated_digits(&Float::with_val(10, 0), 3), None);
 }

@@ -150,14 +150,15 @@ fn pow10(k: u64, up: bool) -> Mag {
 
 /// The D-digit rounding of every number in the ball m ± r, from one conversion of m.
 ///
-/// Convert m to D + g digits, rounded to nearest (MPFR's conversion is correctly rounded): the
-/// string s = 0.h₁…h_D t₁…t_g × 10^e is within u/2 of m, u = 10^(e − D − g), so every x in the
-/// ball is within r + u/2 of s. With t the integer t₁…t_g and T = 5·10^(g−1), the D-digit
-/// rounding boundaries nearest s are at t = T (|t − T|·u away, inside the decade) and, should x
-/// fall into the decade below, where the grid is ten times finer, (t + T/10)·u away. So if
-/// r/u < min(|t − T|, t + T/10) − 1/2, every x rounds as s does: h₁…h_D, plus one unit if
-/// t > T (a tie is excluded by the strict inequality). Crossing into the decade above moves the
-/// next boundary farther away, never nearer.
+/// Truncate |m| to D + g digits ([`truncated_digits`], exact): the string
+/// s = 0.h₁…h_D t₁…t_g × 10^e has s ≤ |m| < s + u, u = 10^(e − D − g), so every |x| in the ball
+/// lies in [s − r, s + u + r]. With t the integer t₁…t_g and T = 5·10^(g−1), the D-digit
+/// rounding boundaries nearest s are at t = T, inside the decade, and, should x fall into the
+/// decade below, where the grid is ten times finer, T/10 below the head h₁…h_D. So if t ≥ T and
+/// r/u < t − T, every x lies above the midpoint and rounds up (h₁…h_D plus one unit); if t < T,
+/// r/u < T − t − 1 and r/u < t + T/10, every x rounds down to h₁…h_D. Crossing into the decade
+/// above moves the next boundary farther away, never nearer; a tie is excluded by the strict
+/// inequalities.
 ///
 /// An exact ball (r = 0) is rounded directly, ties to even as [`decide`] does.
 fn decide_ball(b: &Ball, digits: u64) -> Option<Decimal> {
@@ -172,36 +173,116 @@ fn decide_ball(b: &Ball, digits: u64) -> Option<Decimal> {
     // answer (the test below is exact); g only decides how often the answer is "undecided".
     let held = (f64::from(b.prec()) * std::f64::consts::LOG10_2) as i64 - d - 3;
     let g = held.max(BALL_GUARD_DIGITS);
-    let (negative, s, exp) = b
-        .mid_ref()
-        .to_sign_string_exp(10, Some(usize::try_from(d + g).ok()?));
-    let exp = i64::from(exp?);
-    if s.len() as i64 != d + g || !s.bytes().all(|c| c.is_ascii_digit()) {
-        return Digits(digits).decide(&b.to_interval());
-    }
+    let (negative, s, exp) = truncated_digits(b.mid_ref(), u64::try_from(d + g).ok()?)?;
     let (head, tail) = s.split_at(usize::try_from(d).ok()?);
     let t = Integer::from_str_radix(tail, 10).ok()?;
     let half = Integer::from(Integer::u_pow_u(10, u32::try_from(g - 1).ok()?)) * 5u32;
-    let above = t > half;
-    let inside = Integer::from(&t - &half).abs();
-    let below = t + Integer::from(&half / 10u32);
-    let dist = inside.min(below);
+    let above = t >= half;
+    let dist = if above {
+        Integer::from(&t - &half)
+    } else {
+        let inside = Integer::from(&half - &t) - 1u32;
+        inside.min(t + Integer::from(&half / 10u32))
+    };
     if dist == 0 {
         return None;
     }
-    // r/u = r·10^(D + g − e), rounded up, against dist − 1/2 rounded down.
+    // r/u = r·10^(D + g − e), rounded up, against dist rounded down.
     let k = d + g - exp;
     let r_over_u = if k >= 0 {
         b.rad().mul(&pow10(k.unsigned_abs(), true))
     } else {
         b.rad().div(&pow10(k.unsigned_abs(), false))
     };
-    let twice = Float::with_val_round(64, dist * 2u32 - 1u32, Round::Down).0;
-    let limit = Mag::from_float_lower(&twice).mul_lower(&Mag::pow2(-1));
+    let limit = Mag::from_float_lower(&Float::with_val_round(64, dist, Round::Down).0);
     if r_over_u >= limit {
         return None;
     }
     Some(round_head(negative, head, exp, above))
+}
+
+/// Integers longer than this are converted to decimal in two halves, one per core.
+const SPLIT_CONVERSION_BITS: u32 = 1 << 17;
+
+/// The first `n` significant decimal digits of |x|, truncated toward zero, exactly:
+/// (negative, s, e) with 0.s × 10^e ≤ |x| < (0.s + 10^(−n)) × 10^e, s of n digits, the first
+/// nonzero. `None` for 0, non-finite x and n = 0.
+///
+/// x = M·2^E is scaled by 10^k in integers, X = ⌊|M|·2^E·10^k⌋, for a k that leaves n or n + 1
+/// digits, and a surplus digit is dropped (⌊⌊y·10⌋/10⌋ = ⌊y⌋). A long X is converted in two
+/// halves, X = H·10^h + L, in parallel: MPFR's conversion is one sequential radix conversion,
+/// and at a million digits it is the slowest step of `factor`.
+///
+/// ```
+/// use brdfnorm::numeric::truncated_digits;
+/// use rug::Float;
+/// let x = Float::with_val(200, 2).sqrt() * -1000;
+/// assert_eq!(truncated_digits(&x, 6), Some((true, "141421".to_string(), 4)));
+/// // 0.2 in binary is just below or above 1/5; truncation shows which: 0.200000000000000011…
+/// let fifth = Float::with_val(53, 0.2);
+/// assert_eq!(truncated_digits(&fifth, 18).unwrap().1, "200000000000000011");
+/// ```
+pub fn truncated_digits(x: &Float, n: u64) -> Option<(bool, String, i64)> {
+    if !x.is_normal() || n == 0 {
+        return None;
+    }
+    let negative = x.is_sign_negative();
+    let (m, e2) = x.to_integer_exp()?;
+    let m = m.abs();
+    // |x| < 2^ex, so its decimal exponent is at most ⌈ex·log₁₀2⌉, and at least one less than
+    // that (up to the rounding of this estimate, which the loop below absorbs).
+    let ex = f64::from(x.get_exp()?);
+    let n_i = i64::try_from(n).ok()?;
+    let mut k = n_i - (ex * std::f64::consts::LOG10_2).ceil() as i64 + 1;
+    loop {
+        let s = integer_digits(&scaled_floor(&m, e2, k));
+        let len = s.len() as i64;
+        if len >= n_i {
+            let mut s = s;
+            s.truncate(n as usize);
+            return Some((negative, s, len - k));
+        }
+        k += n_i - len;
+    }
+}
+
+/// ⌊m·2^e2·10^k⌋ for m ≥ 0, in integers.
+fn scaled_floor(m: &Integer, e2: i32, k: i64) -> Integer {
+    let pow = |j: i64| Integer::from(Integer::u_pow_u(10, u32::try_from(j).expect("digit count")));
+    let mut num = m.clone();
+    let mut den = Integer::from(1);
+    if k >= 0 {
+        num *= pow(k);
+    } else {
+        den = pow(-k);
+    }
+    if e2 >= 0 {
+        num <<= e2.unsigned_abs();
+    } else {
+        den <<= e2.unsigned_abs();
+    }
+    if den.is_power_of_two() {
+        num >> (den.significant_bits() - 1)
+    } else {
+        num / den
+    }
+}
+
+/// The decimal string of X ≥ 0; a long X as two halves converted in parallel.
+fn integer_digits(x: &Integer) -> String {
+    let bits = x.significant_bits();
+    if bits <= SPLIT_CONVERSION_BITS {
+        return x.to_string_radix(10);
+    }
+    let h = (f64::from(bits) * std::f64::consts::LOG10_2 / 2.0) as usize;
+    let (hi, lo) = Integer::from(x).div_rem(Integer::from(Integer::u_pow_u(10, h as u32)));
+    let (mut s, l) = rayon::join(|| hi.to_string_radix(10), || lo.to_string_radix(10));
+    if hi == 0 {
+        return l;
+    }
+    s.push_str(&"0".repeat(h - l.len()));
+    s.push_str(&l);
+    s
 }
 
 /// h₁…h_D × 10^e, plus one unit in the last place if `up` (carrying, and into the next decade

@@ -14,7 +14,7 @@ pub mod ziv_rounding;
 
 pub use ball::Ball;
 pub use complex_ball::{CBall, Enclosure};
-pub use decimal::{Decimal, Digits, decide, exact_float, round_to_digits};
+pub use decimal::{Decimal, Digits, decide, exact_float, round_to_digits, truncated_digits};
 pub use error::Error;
 pub use interval::Interval;
 pub use mag::Mag;
