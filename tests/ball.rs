@@ -144,6 +144,31 @@ proptest! {
         }
     }
 
+    /// x/z by integer division: the result holds the exact quotient at points of x's ball, for
+    /// integers from one bit to several hundred, of either sign, and stays as tight as MPFR's
+    /// quotient of the midpoints (its radius within a few ulps of the input's relative radius).
+    #[test]
+    fn division_by_an_integer_holds_every_value(
+        x in rational(), p in 16u32..300, k in 0u32..200, t in -2i32..=2,
+        z in any::<i64>().prop_filter("non-zero", |z| *z != 0), e in 0u32..400,
+    ) {
+        let (bx, px) = ball_and_point(&x, p, k, t);
+        let z = rug::Integer::from(z) << e;
+        let got = bx.div_integer(&z);
+        prop_assert!(holds(&got, &Rational::from(&px / &z)), "{:?} / {}: {:?}", bx, z, got);
+        prop_assert_eq!(got.prec(), p);
+        if x != 0 {
+            // |m/z|·(2^(−k) + 2^(−p+2)): the input's relative radius (its own upward rounding,
+            // |z|'s downward one and the quotient's upward one, 2^(−28) each) plus the
+            // truncation and the rounding of the quotient.
+            let mid = q(bx.mid_ref()) / Rational::from(&z);
+            let rel = if k == 0 { Rational::from(0) } else { Rational::from(1) >> k };
+            let three = slack() * slack() * slack();
+            let room = mid.abs() * (rel * three + (Rational::from(1) >> (p - 2)));
+            prop_assert!(mag_q(got.rad()) <= room, "radius {:?} of {:?}", got.rad(), got);
+        }
+    }
+
     /// √, exp, 2ˣ, expm1 and ln: the result holds f at points of the input ball, f enclosed at
     /// four times the precision plus 64 bits.
     #[test]
@@ -237,4 +262,18 @@ fn pi_decides_to_its_published_digits() {
     // 3.14159265358979323846264338327950288…
     let d = Digits(30).decide_ball(&Ball::pi(200)).unwrap();
     assert_eq!(d.to_string(), "3.14159265358979323846264338328");
+}
+
+#[test]
+fn a_ball_a_fifth_of_a_unit_across_a_midpoint_is_undecided() {
+    // 0.1235 − u/2 ± 0.7u, u = 10⁻⁵⁷ (the last digit a 200-bit midpoint is converted to at 3
+    // digits): truncated, the midpoint's tail is 4999…9, one short of the boundary, and the ball
+    // reaches 0.2u past 0.1235, where 3 digits round to 0.124.
+    let u = Rational::from((1, rug::Integer::from(rug::Integer::u_pow_u(10, 57))));
+    let mid = Rational::from((1235, 10_000)) - Rational::from(&u / 2u32);
+    let b = Ball::new(
+        Float::with_val(200, &mid),
+        Mag::from_float(&Float::with_val(64, &u * Rational::from((7, 10)))),
+    );
+    assert_eq!(Digits(3).decide_ball(&b), None);
 }

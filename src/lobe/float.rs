@@ -100,9 +100,11 @@ pub fn factor_approx(lobe: Lobe, n: &Rational, prec: u32) -> Result<Ball> {
 /// a + b√2 written over a common denominator as (A + B√2)/L with integers A, B, L.
 ///
 /// Converting a and b to floats separately costs two full-precision divisions; this way the only
-/// full-precision operations are √2, one product and one sum, and L joins the caller's single
-/// division (at 10⁶ digits that is most of the difference between F and π alone).
-fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Ball, Ball) {
+/// full-precision operations are √2 and one sum, and the caller divides by L once, in integers
+/// ([`Ball::div_integer`], a pass over the long operand). B is carried at its own length
+/// ([`Ball::short_integer`]), so B√2 is a pass too, not a full-length product; the numerator
+/// is at `prec` bits.
+fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Ball, Integer) {
     let (a, b) = (x.a().to_rug(), x.b().to_rug());
     let l = Integer::from(a.denom().lcm_ref(b.denom()));
     let int_num = |r: &Rational| r.numer() * Integer::from(l.div_exact_ref(r.denom()));
@@ -111,9 +113,9 @@ fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Ball, Ball) {
         big
     } else {
         let sqrt2 = Ball::exact(Float::with_val(prec, 2)).sqrt();
-        big.add(&Ball::integer(&int_num(&b), prec).mul(&sqrt2))
+        big.add(&Ball::short_integer(&int_num(&b), prec).mul(&sqrt2))
     };
-    (num, Ball::integer(&l, prec))
+    (num, l)
 }
 
 /// An enclosure of an element a + b√2 of Q(√2) at `prec` bits: (A + B√2)/L over the common
@@ -129,7 +131,7 @@ fn over_common_denominator<R: Rat>(x: &QSqrt2<R>, prec: u32) -> (Ball, Ball) {
 /// ```
 pub fn qsqrt2_approx<R: Rat>(x: &QSqrt2<R>, prec: u32) -> Ball {
     let (num, den) = over_common_denominator(x, prec);
-    num.div(&den)
+    num.div_integer(&den)
 }
 
 /// An enclosure of an element α + β·ln 2 at `prec` bits (α and β by [`qsqrt2_approx`]; the sum's
@@ -153,8 +155,11 @@ pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Ball {
 
 /// An enclosure of an exact energy or factor at `prec` bits.
 ///
-/// For E = π(A + B√2)/L and F = (A + B√2)/(Lπ) the full-precision operations are: π, √2 (odd n
-/// only), B·√2, the sum, and one division (L, A and B are integers of far fewer bits than p).
+/// For E = π(A + B√2)/L and F = (A + B√2)·(1/π)/L the full-precision operations are: π or 1/π
+/// (whose series ends in the one full-precision division), √2 (odd n only), the sum and one
+/// product; B·√2 and the division by L are passes over the long operand (L, A and B are
+/// integers of far fewer bits than p). Above 2¹⁶ bits π and the algebraic part are computed
+/// side by side.
 ///
 /// ```
 /// use brdfnorm::lobe::{Lobe, closed, float::{self, ExactValue}};
@@ -165,23 +170,53 @@ pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Ball {
 /// assert_eq!(x.mid().to_f64(), 1.719518482777268);
 /// ```
 pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Ball {
-    let pi = Ball::pi(prec);
     match v {
         ExactValue::Energy(Energy { over_pi }) => match over_pi.as_algebraic() {
             Some(alg) => {
-                let (num, den) = over_common_denominator(alg, prec);
-                num.mul(&pi).div(&den)
+                let (pi, (num, den)) = beside_pi(prec, || over_common_denominator(alg, prec));
+                num.mul(&pi).div_integer(&den)
             }
-            None => with_ln2_approx(over_pi, prec).mul(&pi),
+            None => {
+                let (pi, x) = beside_pi(prec, || with_ln2_approx(over_pi, prec));
+                x.mul(&pi)
+            }
         },
+        // With 1/π the one full-precision division is the series' own; L is short.
         ExactValue::Factor(Factor::Algebraic { times_pi }) => {
-            let (num, den) = over_common_denominator(times_pi, prec);
-            num.div(&den.mul(&pi))
+            let (inv_pi, (num, den)) = beside(
+                prec,
+                || Ball::inv_pi(prec),
+                || over_common_denominator(times_pi, prec),
+            );
+            num.mul(&inv_pi).div_integer(&den)
         }
         ExactValue::Factor(Factor::Reciprocal { energy_over_pi }) => {
-            with_ln2_approx(energy_over_pi, prec).mul(&pi).recip()
+            let (pi, x) = beside_pi(prec, || with_ln2_approx(energy_over_pi, prec));
+            x.mul(&pi).recip()
         }
         ExactValue::FactorOf(e) => exact_approx(ExactValue::Energy(e), prec).recip(),
+    }
+}
+
+/// From this precision on, π and the rest of an exact value are computed side by side.
+const BESIDE_PI_BITS: u32 = 1 << 16;
+
+/// π and the π-free part `rest`, side by side once the precision pays for a second core (at a
+/// million digits √2 would otherwise wait for π's series), in turn below that.
+fn beside_pi<T: Send>(prec: u32, rest: impl FnOnce() -> T + Send) -> (Ball, T) {
+    beside(prec, || Ball::pi(prec), rest)
+}
+
+/// The constant (π or 1/π) and `rest`, as [`beside_pi`].
+fn beside<T: Send>(
+    prec: u32,
+    constant: impl FnOnce() -> Ball + Send,
+    rest: impl FnOnce() -> T + Send,
+) -> (Ball, T) {
+    if prec >= BESIDE_PI_BITS {
+        rayon::join(constant, rest)
+    } else {
+        (constant(), rest())
     }
 }
 

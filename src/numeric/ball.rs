@@ -154,6 +154,24 @@ impl Ball {
         Ball::new(v, err)
     }
 
+    /// The integer z at the fewest bits that hold it exactly, `prec` at most (rounded there if
+    /// longer). Operations take the wider operand's precision, and MPFR's products and quotients
+    /// with a short operand cost a multiple of its length: a coefficient a thousand bits long
+    /// times a million-bit π costs a pass over π, where [`Ball::integer`] at full precision
+    /// would cost a full-length product.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Integer;
+    /// let z = Ball::short_integer(&Integer::from(12345), 10_000);
+    /// assert!(z.rad().is_zero() && z.prec() <= 14);
+    /// assert_eq!(z.mul(&Ball::pi(10_000)).prec(), 10_000);
+    /// ```
+    pub fn short_integer(z: &Integer, prec: u32) -> Ball {
+        let bits = z.significant_bits() - z.find_one(0).unwrap_or(0);
+        Ball::integer(z, bits.clamp(2, prec.max(2)))
+    }
+
     /// π at `prec` bits: [`super::pi::pi`] (correctly rounded) ± ½ulp.
     ///
     /// ```
@@ -163,6 +181,18 @@ impl Ball {
     /// ```
     pub fn pi(prec: u32) -> Ball {
         Ball::from_nearest(super::pi::pi(prec))
+    }
+
+    /// 1/π at `prec` bits: [`super::pi::inv_pi`] (correctly rounded) ± ½ulp.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::{Float, float::Constant};
+    /// let r = Ball::inv_pi(64);
+    /// assert!(r.contains(&(Float::with_val(300, 1) / Float::with_val(300, Constant::Pi))));
+    /// ```
+    pub fn inv_pi(prec: u32) -> Ball {
+        Ball::from_nearest(super::pi::inv_pi(prec))
     }
 
     /// ln 2 at `prec` bits (MPFR's, correctly rounded) ± ½ulp.
@@ -472,6 +502,55 @@ impl Ball {
             num.div(&b_lo.mul_lower(&gap)).add(&err)
         };
         Ball::new(mid, rad)
+    }
+
+    /// x/z for a non-zero integer z, by GMP's integer division, whose cost is a multiple of z's
+    /// length: MPFR divides by a short float at the cost of a full-length division (at a million
+    /// digits, 30 ms for a thousand-bit z, against half a millisecond this way).
+    ///
+    /// With m = M·2^E and s ≥ 0 chosen so that the quotient keeps p + 2 bits, q = trunc(M·2^s/z)
+    /// is within 2^(E−s) of m/z (0 when the division is exact); rounding q·2^(E−s) to p bits adds
+    /// half an ulp; the radius becomes r/|z|, rounded up. z = 0 gives the whole line.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::{Float, Integer};
+    /// let z = Integer::from(Integer::u_pow_u(7, 300));
+    /// let q = Ball::pi(5_000).div_integer(&z);
+    /// let want = Float::with_val(6_000, rug::float::Constant::Pi) / Float::with_val(6_000, &z);
+    /// assert!(q.contains(&want) && q.prec() == 5_000);
+    /// assert!(q.rad().bit_length().unwrap() < want.get_exp().unwrap() as i64 - 4_990);
+    /// assert!(!Ball::pi(64).div_integer(&Integer::new()).is_finite());
+    /// ```
+    pub fn div_integer(&self, z: &Integer) -> Ball {
+        let p = self.prec();
+        if *z == 0 || !self.is_finite() {
+            return Ball::entire(p);
+        }
+        let z_abs = Integer::from(z.abs_ref());
+        let z_lo = Mag::from_float_lower(&Float::with_val_round(64, &z_abs, Round::Down).0);
+        let rad = self.rad.div(&z_lo);
+        let Some((m, e)) = self.mid.to_integer_exp() else {
+            return Ball::new(Float::with_val(p, 0), rad);
+        };
+        if m == 0 {
+            return Ball::new(Float::with_val(p, 0), rad);
+        }
+        let s = (p + 2 + z.significant_bits()).saturating_sub(m.significant_bits());
+        let (q, rem) = (m << s).div_rem(z.clone());
+        let (mut v, dir) = Float::with_val_round(p, &q, Round::Nearest);
+        let shift = i64::from(e) - i64::from(s);
+        match i32::try_from(shift) {
+            Ok(sh) => v <<= sh,
+            Err(_) => return Ball::entire(p),
+        }
+        let truncation = if rem == 0 {
+            Mag::ZERO
+        } else {
+            Mag::pow2(shift)
+        };
+        let err = rounding_error(&v, dir);
+        Ball::new(v, rad.add(&err).add(&truncation))
     }
 
     /// 1/x.
