@@ -201,7 +201,7 @@ fn decide_ball(b: &Ball, digits: u64) -> Option<Decimal> {
     Some(round_head(negative, head, exp, above))
 }
 
-/// Integers longer than this are converted to decimal in two halves, one per core.
+/// Truncations longer than this are converted to decimal in two halves, one per core.
 const SPLIT_CONVERSION_BITS: u32 = 1 << 17;
 
 /// The first `n` significant decimal digits of |x|, truncated toward zero, exactly:
@@ -209,9 +209,9 @@ const SPLIT_CONVERSION_BITS: u32 = 1 << 17;
 /// nonzero. `None` for 0, non-finite x and n = 0.
 ///
 /// x = M·2^E is scaled by 10^k in integers, X = ⌊|M|·2^E·10^k⌋, for a k that leaves n or n + 1
-/// digits, and a surplus digit is dropped (⌊⌊y·10⌋/10⌋ = ⌊y⌋). A long X is converted in two
-/// halves, X = H·10^h + L, in parallel: MPFR's conversion is one sequential radix conversion,
-/// and at a million digits it is the slowest step of `factor`.
+/// digits, and a surplus digit is dropped (⌊⌊y·10⌋/10⌋ = ⌊y⌋). A long X is made and converted
+/// in two halves, X = H·10^h + L, in parallel ([`scaled_digits`]): MPFR's conversion is one
+/// sequential radix conversion, and at a million digits it is the slowest step of `factor`.
 ///
 /// ```
 /// use brdfnorm::numeric::truncated_digits;
@@ -235,7 +235,7 @@ pub fn truncated_digits(x: &Float, n: u64) -> Option<(bool, String, i64)> {
     let n_i = i64::try_from(n).ok()?;
     let mut k = n_i - (ex * std::f64::consts::LOG10_2).ceil() as i64 + 1;
     loop {
-        let s = integer_digits(&scaled_floor(&m, e2, k));
+        let s = scaled_digits(&m, e2, k, n_i);
         let len = s.len() as i64;
         if len >= n_i {
             let mut s = s;
@@ -244,6 +244,37 @@ pub fn truncated_digits(x: &Float, n: u64) -> Option<(bool, String, i64)> {
         }
         k += n_i - len;
     }
+}
+
+/// The decimal string of ⌊m·2^e2·10^k⌋, m ≥ 0, whose length is about `n`.
+///
+/// For a long fraction (e2 < 0) the integer is never formed whole: with h = n/2 digits below
+/// the split and G = m·10^(k−h), the upper digits are H = ⌊G·2^e2⌋ and the lower h digits
+/// L = ⌊(G mod 2^−e2)·10^h·2^e2⌋, so that ⌊m·2^e2·10^k⌋ = H·10^h + L exactly. The two halves
+/// cost one product each in place of a full-length division, and L's product and both
+/// conversions run one per core.
+fn scaled_digits(m: &Integer, e2: i32, k: i64, n: i64) -> String {
+    let h = n / 2;
+    let bits = f64::from(m.significant_bits()) + k as f64 * std::f64::consts::LOG2_10;
+    if e2 >= 0 || h > k || bits < f64::from(SPLIT_CONVERSION_BITS) + f64::from(e2.unsigned_abs()) {
+        return scaled_floor(m, e2, k).to_string_radix(10);
+    }
+    let pow = |j: i64| Integer::from(Integer::u_pow_u(10, u32::try_from(j).expect("digit count")));
+    let s = e2.unsigned_abs();
+    let g = Integer::from(m * pow(k - h));
+    let hi = Integer::from(&g >> s);
+    let frac = g.keep_bits(s);
+    let (mut out, lo) = rayon::join(
+        || hi.to_string_radix(10),
+        || (Integer::from(frac * pow(h)) >> s).to_string_radix(10),
+    );
+    if hi == 0 {
+        return lo;
+    }
+    let h = usize::try_from(h).expect("digit count");
+    out.push_str(&"0".repeat(h - lo.len()));
+    out.push_str(&lo);
+    out
 }
 
 /// ⌊m·2^e2·10^k⌋ for m ≥ 0, in integers.
@@ -266,23 +297,6 @@ fn scaled_floor(m: &Integer, e2: i32, k: i64) -> Integer {
     } else {
         num / den
     }
-}
-
-/// The decimal string of X ≥ 0; a long X as two halves converted in parallel.
-fn integer_digits(x: &Integer) -> String {
-    let bits = x.significant_bits();
-    if bits <= SPLIT_CONVERSION_BITS {
-        return x.to_string_radix(10);
-    }
-    let h = (f64::from(bits) * std::f64::consts::LOG10_2 / 2.0) as usize;
-    let (hi, lo) = Integer::from(x).div_rem(Integer::from(Integer::u_pow_u(10, h as u32)));
-    let (mut s, l) = rayon::join(|| hi.to_string_radix(10), || lo.to_string_radix(10));
-    if hi == 0 {
-        return l;
-    }
-    s.push_str(&"0".repeat(h - l.len()));
-    s.push_str(&l);
-    s
 }
 
 /// h₁…h_D × 10^e, plus one unit in the last place if `up` (carrying, and into the next decade
