@@ -31,7 +31,7 @@ const B: u64 = 545_140_134;
 /// 640320³/24.
 const C3_24: u64 = 10_939_058_860_032_000;
 /// Splits longer than this many terms run their halves in parallel.
-const PARALLEL_TERMS: u64 = 2_000;
+const PARALLEL_TERMS: u64 = 400;
 
 struct Split {
     p: Integer,
