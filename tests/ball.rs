@@ -144,20 +144,21 @@ proptest! {
         }
     }
 
-    /// x/z by integer division: the result holds the exact quotient at points of x's ball, for
-    /// integers from one bit to several hundred, of either sign, and stays as tight as MPFR's
+    /// x/z by integer division (from 4096 bits; by MPFR's below): the result holds the exact
+    /// quotient at points of x's ball, for integers from one bit to several hundred, of either
+    /// sign, and in integers stays as tight as MPFR's
     /// quotient of the midpoints (its radius within a few ulps of the input's relative radius).
     #[test]
     fn division_by_an_integer_holds_every_value(
-        x in rational(), p in 16u32..300, k in 0u32..200, t in -2i32..=2,
-        z in any::<i64>().prop_filter("non-zero", |z| *z != 0), e in 0u32..400,
+        x in rational(), p in prop_oneof![16u32..300, 4096u32..4400], k in 0u32..200,
+        t in -2i32..=2, z in any::<i64>().prop_filter("non-zero", |z| *z != 0), e in 0u32..400,
     ) {
         let (bx, px) = ball_and_point(&x, p, k, t);
         let z = rug::Integer::from(z) << e;
         let got = bx.div_integer(&z);
         prop_assert!(holds(&got, &Rational::from(&px / &z)), "{:?} / {}: {:?}", bx, z, got);
         prop_assert_eq!(got.prec(), p);
-        if x != 0 {
+        if x != 0 && p >= 4096 {
             // |m/z|·(2^(−k) + 2^(−p+2)): the input's relative radius (its own upward rounding,
             // |z|'s downward one and the quotient's upward one, 2^(−28) each) plus the
             // truncation and the rounding of the quotient.

@@ -181,14 +181,20 @@ pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Ball {
                 x.mul(&pi)
             }
         },
-        // With 1/π the one full-precision division is the series' own; L is short.
-        ExactValue::Factor(Factor::Algebraic { times_pi }) => {
+        // At high precision, with 1/π the one full-precision division is the series' own and
+        // L is divided out in integers; below, one division by L·π costs less than a product
+        // and a lookup of the cached 1/π.
+        ExactValue::Factor(Factor::Algebraic { times_pi }) if prec >= BESIDE_PI_BITS => {
             let (inv_pi, (num, den)) = beside(
                 prec,
                 || Ball::inv_pi(prec),
                 || over_common_denominator(times_pi, prec),
             );
             num.mul(&inv_pi).div_integer(&den)
+        }
+        ExactValue::Factor(Factor::Algebraic { times_pi }) => {
+            let (num, den) = over_common_denominator(times_pi, prec);
+            num.div(&Ball::short_integer(&den, prec).mul(&Ball::pi(prec)))
         }
         ExactValue::Factor(Factor::Reciprocal { energy_over_pi }) => {
             let (pi, x) = beside_pi(prec, || with_ln2_approx(energy_over_pi, prec));

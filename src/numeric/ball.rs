@@ -60,6 +60,9 @@ pub(super) fn rounding_error(v: &Float, dir: Ordering) -> Mag {
     }
 }
 
+/// From this precision on [`Ball::div_integer`] divides in integers.
+const INTEGER_DIVISION_BITS: u32 = 4096;
+
 /// `expr` at `prec` bits, rounded to nearest, with its rounding error.
 fn nearest<T>(prec: u32, expr: T) -> (Float, Mag)
 where
@@ -506,7 +509,8 @@ impl Ball {
 
     /// x/z for a non-zero integer z, by GMP's integer division, whose cost is a multiple of z's
     /// length: MPFR divides by a short float at the cost of a full-length division (at a million
-    /// digits, 30 ms for a thousand-bit z, against half a millisecond this way).
+    /// digits, 30 ms for a thousand-bit z, against half a millisecond this way). Below 4096 bits
+    /// it is [`Ball::div`] by z, cheaper there than the conversions.
     ///
     /// With m = M·2^E and s ≥ 0 chosen so that the quotient keeps p + 2 bits, q = trunc(M·2^s/z)
     /// is within 2^(E−s) of m/z (0 when the division is exact); rounding q·2^(E−s) to p bits adds
@@ -526,6 +530,9 @@ impl Ball {
         let p = self.prec();
         if *z == 0 || !self.is_finite() {
             return Ball::entire(p);
+        }
+        if p < INTEGER_DIVISION_BITS {
+            return self.div(&Ball::short_integer(z, p));
         }
         let z_abs = Integer::from(z.abs_ref());
         let z_lo = Mag::from_float_lower(&Float::with_val_round(64, &z_abs, Round::Down).0);
