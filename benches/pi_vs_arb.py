@@ -67,8 +67,11 @@ def timed(cmd):
 
 
 def comparable(out):
-    # verify prints its own timings (per lobe and in total): everything else must agree.
-    return re.sub(r"[0-9]+\.[0-9]+ s\b", "… s", out)
+    # verify prints its own timings (per lobe and in total): everything else must agree. Only
+    # short lines can hold one; a million-digit line would make the pattern backtrack
+    # quadratically.
+    return "\n".join(re.sub(r"[0-9]+\.[0-9]+ s\b", "… s", l) if len(l) < 1000 else l
+                     for l in out.split("\n"))
 
 
 def against_previous(prev):
