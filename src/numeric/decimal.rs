@@ -261,12 +261,12 @@ fn scaled_digits(m: &Integer, e2: i32, k: i64, n: i64) -> String {
     }
     let pow = |j: i64| Integer::from(Integer::u_pow_u(10, u32::try_from(j).expect("digit count")));
     let s = e2.unsigned_abs();
-    let g = Integer::from(m * pow(k - h));
+    let g = m * pow(k - h);
     let hi = Integer::from(&g >> s);
     let frac = g.keep_bits(s);
     let (mut out, lo) = rayon::join(
         || hi.to_string_radix(10),
-        || (Integer::from(frac * pow(h)) >> s).to_string_radix(10),
+        || ((frac * pow(h)) >> s).to_string_radix(10),
     );
     if hi == 0 {
         return lo;
