@@ -210,8 +210,9 @@ const SPLIT_CONVERSION_BITS: u32 = 1 << 17;
 ///
 /// x = M·2^E is scaled by 10^k in integers, X = ⌊|M|·2^E·10^k⌋, for a k that leaves n or n + 1
 /// digits, and a surplus digit is dropped (⌊⌊y·10⌋/10⌋ = ⌊y⌋). A long X is made and converted
-/// in two halves, X = H·10^h + L, in parallel ([`scaled_digits`]): MPFR's conversion is one
-/// sequential radix conversion, and at a million digits it is the slowest step of `factor`.
+/// in two halves, X = H·10^h + L, in parallel (by two products, no division): MPFR's conversion
+/// is one sequential radix conversion, and at a million digits it is the slowest step of
+/// `factor`.
 ///
 /// ```
 /// use brdfnorm::numeric::truncated_digits;
