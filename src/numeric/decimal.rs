@@ -260,7 +260,6 @@ fn scaled_digits(m: &Integer, e2: i32, k: i64, n: i64) -> String {
     if e2 >= 0 || h > k || bits < f64::from(SPLIT_CONVERSION_BITS) + f64::from(e2.unsigned_abs()) {
         return scaled_floor(m, e2, k).to_string_radix(10);
     }
-    let pow = |j: i64| Integer::from(Integer::u_pow_u(10, u32::try_from(j).expect("digit count")));
     let s = e2.unsigned_abs();
     let g = m * pow(k - h);
     let hi = Integer::from(&g >> s);
@@ -278,9 +277,13 @@ fn scaled_digits(m: &Integer, e2: i32, k: i64, n: i64) -> String {
     out
 }
 
+/// 10^j as an integer, for the digit counts of a conversion (j ≥ 0, below 2³²).
+fn pow(j: i64) -> Integer {
+    Integer::from(Integer::u_pow_u(10, u32::try_from(j).expect("digit count")))
+}
+
 /// ⌊m·2^e2·10^k⌋ for m ≥ 0, in integers.
 fn scaled_floor(m: &Integer, e2: i32, k: i64) -> Integer {
-    let pow = |j: i64| Integer::from(Integer::u_pow_u(10, u32::try_from(j).expect("digit count")));
     let mut num = m.clone();
     let mut den = Integer::from(1);
     if k >= 0 {
