@@ -122,6 +122,8 @@ directed!(exp_ends, exp_ref);
 directed!(exp2_ends, exp2_ref);
 directed!(expm1_ends, exp_m1_ref);
 directed!(ln_ends, ln_ref);
+directed!(sin_ends, sin_ref);
+directed!(cos_ends, cos_ref);
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(4_000))]
@@ -139,6 +141,8 @@ proptest! {
         prop_assert!(holds(&bx.sub(&by), &Rational::from(&px - &py)), "sub");
         prop_assert!(holds(&bx.mul(&by), &Rational::from(&px * &py)), "mul");
         prop_assert!(holds(&bx.mul_pow2(-7), &(px.clone() >> 7u32)), "mul_pow2");
+        let c = Float::with_val(p, &y);
+        prop_assert!(holds(&bx.mul_exact(&c), &Rational::from(&px * &q(&c))), "mul_exact");
         if py != 0 {
             prop_assert!(holds(&bx.div(&by), &Rational::from(&px / &py)), "div");
         }
@@ -186,6 +190,25 @@ proptest! {
         if point > 0 {
             check("sqrt", b.sqrt(), sqrt_ends);
             check("ln", b.ln(), ln_ends);
+        }
+        if x.clone().abs() < 50 {
+            // xᵏ, sin and cos at the same points, against MPFR's directed roundings.
+            for k in [0u32, 1, 2, 5, 37] {
+                let want = |x: &Float| {
+                    let p = x.prec();
+                    (
+                        Float::with_val_round(p, rug::ops::Pow::pow(x, k), Round::Down).0,
+                        Float::with_val_round(p, rug::ops::Pow::pow(x, k), Round::Up).0,
+                    )
+                };
+                // The point exactly (its bits span at most some 500 places), then xᵏ both ways.
+                let (lo, hi) = want(&Float::with_val(1024, &point));
+                let got = b.pow_u(k);
+                assert!(holds(&got, &q(&lo)) && holds(&got, &q(&hi)), "pow_u {k} of {b:?}: {got:?}");
+            }
+            let (sin, cos) = b.sin_cos();
+            check("sin_cos: sin", sin, sin_ends);
+            check("sin_cos: cos", cos, cos_ends);
         }
         if x.clone().abs() < 1000 {
             check("exp", b.exp(), exp_ends);

@@ -92,6 +92,20 @@ proptest! {
                 prop_assert!(holds(&out, &g(x)), "{} on {} {} ± {}", name, re, im, r);
             }
         }
+        // sin and cos from one evaluation, and zᵏ by its mean-value radius (k up to 40, where
+        // a radius k·r·(|m| + r)^(k−1) taken too small would miss the far points).
+        let (sin, cos) = z.sin_cos();
+        for x in &zs {
+            prop_assert!(holds(&sin, &Complex::with_val(HIGH, x.sin_ref())), "sin_cos: sin");
+            prop_assert!(holds(&cos, &Complex::with_val(HIGH, x.cos_ref())), "sin_cos: cos");
+        }
+        for k in [0u32, 1, 2, 7, 40] {
+            let power = z.pow_u(k);
+            for x in &zs {
+                let want = Complex::with_val(HIGH, rug::ops::Pow::pow(x, k));
+                prop_assert!(holds(&power, &want), "pow_u {} on {} {} ± {}", k, re, im, r);
+            }
+        }
         let (sum, prod, quot) = (z.add(&w), z.mul(&w), w.div(&z));
         for x in &zs {
             prop_assert!(holds(&sum, &Complex::with_val(HIGH, x + &w0)), "add");

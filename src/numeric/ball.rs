@@ -407,10 +407,17 @@ impl Ball {
     /// ```
     pub fn mul(&self, o: &Ball) -> Ball {
         let (mid, err) = nearest(self.prec_with(o), &self.mid * &o.mid);
-        let (a, b) = (Mag::from_float(&self.mid), Mag::from_float(&o.mid));
-        let rad = a
-            .mul(&o.rad)
-            .add(&b.mul(&self.rad))
+        // |a|·r_b + |b|·r_a + r_a·r_b: a factor's magnitude is read only where the other
+        // factor has a radius (an exact node or constant often has none).
+        let part = |m: &Float, r: &Mag| {
+            if r.is_zero() {
+                Mag::ZERO
+            } else {
+                Mag::from_float(m).mul(r)
+            }
+        };
+        let rad = part(&self.mid, &o.rad)
+            .add(&part(&o.mid, &self.rad))
             .add(&self.rad.mul(&o.rad))
             .add(&err);
         Ball::new(mid, rad)
@@ -426,8 +433,19 @@ impl Ball {
     /// assert!(x.contains(&(Float::with_val(300, rug::float::Constant::Pi) * -3i32)));
     /// ```
     pub fn mul_exact(&self, c: &Float) -> Ball {
+        self.mul_exact_bounded(c, &Mag::from_float(c))
+    }
+
+    /// [`Ball::mul_exact`] with |c| ≤ `c_abs` given: for a coefficient used many times, whose
+    /// bound is read once.
+    pub(crate) fn mul_exact_bounded(&self, c: &Float, c_abs: &Mag) -> Ball {
         let (mid, err) = nearest(self.prec(), &self.mid * c);
-        Ball::new(mid, self.rad.mul(&Mag::from_float(c)).add(&err))
+        let rad = if self.rad.is_zero() {
+            err
+        } else {
+            self.rad.mul(c_abs).add(&err)
+        };
+        Ball::new(mid, rad)
     }
 
     /// xᵏ for an integer k ≥ 0: the midpoint by MPFR's correctly rounded power, the radius by the
@@ -672,6 +690,24 @@ impl Ball {
     /// ```
     pub fn cos(&self) -> Ball {
         self.contracting(nearest(self.prec(), self.mid.cos_ref()))
+    }
+
+    /// (sin x, cos x) from one MPFR evaluation, which costs little more than either alone; each
+    /// with |′| ≤ 1, as [`Ball::sin`] and [`Ball::cos`].
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// use rug::Float;
+    /// let (s, c) = Ball::pi(64).mul_pow2(-2).sin_cos();
+    /// let half = Float::with_val(300, 0.5).sqrt();
+    /// assert!(s.contains(&half) && c.contains(&half));
+    /// ```
+    pub fn sin_cos(&self) -> (Ball, Ball) {
+        let p = self.prec();
+        let (mut sin, mut cos) = (self.mid.clone(), Float::new(p));
+        let (ds, dc) = sin.sin_cos_round(&mut cos, Round::Nearest);
+        let (es, ec) = (rounding_error(&sin, ds), rounding_error(&cos, dc));
+        (self.contracting((sin, es)), self.contracting((cos, ec)))
     }
 
     /// atan x: |atan′| = 1/(1 + x²) ≤ 1.

@@ -301,6 +301,63 @@ impl CBall {
         self.analytic(nearest(self.prec(), self.mid.cos_ref()), self.trig_slope())
     }
 
+    /// zᵏ: |zᵏ − mᵏ| ≤ k·r·(|m| + r)^(k−1) on the disk (the mean value bound along the segment
+    /// from m), with mᵏ rounded to nearest.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{CBall, Mag};
+    /// use rug::Float;
+    /// // (1 + i)⁴ = −4.
+    /// let z = CBall::new(Float::with_val(64, 1), Float::with_val(64, 1), Mag::pow2(-40));
+    /// assert!(z.pow_u(4).re().contains(&Float::with_val(64, -4)));
+    /// ```
+    pub fn pow_u(&self, k: u32) -> CBall {
+        if !self.is_finite() {
+            return CBall::entire(self.prec());
+        }
+        let (mid, err) = nearest(self.prec(), rug::ops::Pow::pow(&self.mid, k));
+        if self.rad.is_zero() || k == 0 {
+            return CBall::from_parts(mid, err);
+        }
+        let base = self.abs_upper();
+        let (mut power, mut b, mut e) = (Mag::from_u64(1), base, k - 1);
+        while e > 0 {
+            if e & 1 == 1 {
+                power = power.mul(&b);
+            }
+            b = b.mul(&b);
+            e >>= 1;
+        }
+        let rad = Mag::from_u64(u64::from(k))
+            .mul(&self.rad)
+            .mul(&power)
+            .add(&err);
+        CBall::from_parts(mid, rad)
+    }
+
+    /// (sin z, cos z) from one MPC evaluation, with the slope bound of [`CBall::sin`] for both.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::{Ball, CBall, Mag};
+    /// use rug::Float;
+    /// let z = CBall::new(Float::with_val(64, 0), Float::with_val(64, 1), Mag::pow2(-30));
+    /// let (s, c) = z.sin_cos();
+    /// assert!(s.im().contains(&Float::with_val(64, 1).sinh()));
+    /// assert!(c.re().contains(&Float::with_val(64, 1).cosh()));
+    /// ```
+    pub fn sin_cos(&self) -> (CBall, CBall) {
+        let p = self.prec();
+        let (mut sin, mut cos) = (self.mid.clone(), Complex::new(p));
+        let (ds, dc) = sin.sin_cos_round(&mut cos, (Round::Nearest, Round::Nearest));
+        let es = rounding_error(sin.real(), ds.0).add(&rounding_error(sin.imag(), ds.1));
+        let ec = rounding_error(cos.real(), dc.0).add(&rounding_error(cos.imag(), dc.1));
+        let slope = self.trig_slope();
+        (
+            self.analytic((sin, es), slope),
+            self.analytic((cos, ec), slope),
+        )
+    }
+
     /// Principal atan z, for a disk off the cuts i·[1, ∞) and −i·[1, ∞) (else the whole plane):
     /// |atan′| = 1/|1 + z²| = 1/(|z − i|·|z + i|) ≤ 1/((|m − i| − r)(|m + i| − r)).
     ///
@@ -368,6 +425,10 @@ pub trait Enclosure: Clone {
     fn sin(&self) -> Self;
     /// Cosine.
     fn cos(&self) -> Self;
+    /// Sine and cosine together.
+    fn sin_cos(&self) -> (Self, Self);
+    /// The k-th power.
+    fn pow_u(&self, k: u32) -> Self;
     /// Principal arctangent.
     fn atan(&self) -> Self;
     /// The real parts covered, centre ∓ radius, in f64: to steer a choice between formulas that
@@ -412,6 +473,12 @@ macro_rules! enclosure_by_inherent {
             }
             fn cos(&self) -> Self {
                 <$t>::cos(self)
+            }
+            fn sin_cos(&self) -> (Self, Self) {
+                <$t>::sin_cos(self)
+            }
+            fn pow_u(&self, k: u32) -> Self {
+                <$t>::pow_u(self, k)
             }
             fn atan(&self) -> Self {
                 <$t>::atan(self)

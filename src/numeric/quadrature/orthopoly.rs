@@ -19,6 +19,8 @@ pub(super) struct IntPoly {
     /// The same coefficients as exact floats: MPFR multiplies a short float into a long one
     /// without converting an integer on every call.
     af: Vec<Float>,
+    /// Their magnitudes, for the radius of each product in ball arithmetic.
+    am: Vec<Mag>,
 }
 
 impl IntPoly {
@@ -27,8 +29,9 @@ impl IntPoly {
         let af = a
             .iter()
             .map(|c| Float::with_val(c.significant_bits().max(1), c))
-            .collect();
-        IntPoly { a, af }
+            .collect::<Vec<Float>>();
+        let am = af.iter().map(Mag::from_float).collect();
+        IntPoly { a, af, am }
     }
 
     /// p′.
@@ -129,14 +132,17 @@ pub(super) fn eval_ball_with_derivative(q: &IntPoly, y: &Ball) -> (Ball, Ball) {
     let zero = Ball::exact(Float::with_val(p, 0));
     let (mut acc, mut dacc) = (zero.clone(), zero.clone());
     // The exponents j = 1…m within a block, as exact floats once, not once per coefficient.
-    let js: Vec<Float> = (1..=m).map(|j| Float::with_val(64, j)).collect();
+    let js: Vec<(Float, Mag)> = (1..=m)
+        .map(|j| (Float::with_val(64, j), Mag::from_u64(j as u64)))
+        .collect();
     for b in (0..blocks).rev() {
         let mut s = Ball::exact(Float::with_val(p, &q.af[b * m]));
         let mut u = zero.clone();
-        let block = &q.af[b * m + 1..((b + 1) * m).min(len)];
-        for ((c, y_j), j) in block.iter().zip(&pows[1..]).zip(&js) {
-            let term = y_j.mul_exact(c);
-            u = u.add(&term.mul_exact(j));
+        let end = ((b + 1) * m).min(len);
+        let block = q.af[b * m + 1..end].iter().zip(&q.am[b * m + 1..end]);
+        for (((c, c_abs), y_j), (j, j_abs)) in block.zip(&pows[1..]).zip(&js) {
+            let term = y_j.mul_exact_bounded(c, c_abs);
+            u = u.add(&term.mul_exact_bounded(j, j_abs));
             s = s.add(&term);
         }
         let r = s.mul_exact(&Float::with_val(64, b * m)).add(&u);
