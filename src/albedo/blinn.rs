@@ -141,6 +141,9 @@ struct Band<T> {
     one_minus_s: T,
     two_s: T,
     n_minus_one: T,
+    /// n − 1 when n is an exact integer ≥ 1: u^(n−1) by squarings, a few products where
+    /// exp((n − 1)·ln u) costs two transcendental functions.
+    power: Option<u32>,
     pi: T,
     half_pi: T,
 }
@@ -156,6 +159,10 @@ impl Band<Ball> {
             one_minus_s: c.mul(c).div(&s.add(&one)),
             two_s: s.mul_pow2(1),
             n_minus_one: n.sub(&one),
+            power: (n.rad().is_zero() && n.mid_ref().is_integer() && *n.mid_ref() >= 1)
+                .then(|| n.mid_ref().to_u32_saturating().map(|k| k - 1))
+                .flatten()
+                .filter(|&k| k < u32::MAX - 1),
             half_pi: pi.mul_pow2(-1),
             pi,
         }
@@ -169,6 +176,7 @@ impl Band<Ball> {
             one_minus_s: f(&self.one_minus_s),
             two_s: f(&self.two_s),
             n_minus_one: f(&self.n_minus_one),
+            power: self.power,
             pi: f(&self.pi),
             half_pi: f(&self.half_pi),
         }
@@ -179,19 +187,13 @@ impl<T: Enclosure> Band<T> {
     /// g(θ) + g(π − θ) for θ ∈ [0, π/2]: the band folded at π/2, so that both ends' near
     /// singularities sit at θ = 0, where floats resolve them (near π an ulp is 2^(−p+2), and at
     /// grazing light the singularity is closer than that).
+    ///
+    /// The two halves share their work, since θ → π − θ swaps sin(θ/2) and cos(θ/2) exactly
+    /// (π − θ is never formed): sin θ, √(1 − v²) and sin φ₀ stay, 1 + v and 1 − v (so u and
+    /// the root) trade places, cos θ and cos φ₀ change sign, and φ₀ becomes π − φ₀ (atan2 of
+    /// sin θ against −c·cos θ). One sin–cos, two square roots and one arctangent serve both.
     fn folded(&self, th: &T) -> T {
-        self.at(th, false).add(&self.at(th, true))
-    }
-
-    /// g(θ), or g(π − θ) when `reflected`: sin((π − θ)/2) = cos(θ/2) and cos((π − θ)/2) =
-    /// sin(θ/2), exactly, so π − θ is never formed.
-    fn at(&self, th: &T, reflected: bool) -> T {
-        let half = th.mul_pow2(-1);
-        let (sh, ch) = if reflected {
-            (half.cos(), half.sin())
-        } else {
-            (half.sin(), half.cos())
-        };
+        let (sh, ch) = th.mul_pow2(-1).sin_cos();
         let st = sh.mul(&ch).mul_pow2(1);
         let (sh2, ch2) = (sh.mul(&sh), ch.mul(&ch));
         let ct = ch2.sub(&sh2);
@@ -203,10 +205,7 @@ impl<T: Enclosure> Band<T> {
         let d = u.mul(&root).mul_pow2(1);
         let cct = self.c.mul(&ct);
         let sin0 = st.div(&d);
-        let (lo, hi) = match th.re_range() {
-            (lo, hi) if reflected => (std::f64::consts::PI - hi, std::f64::consts::PI - lo),
-            range => range,
-        };
+        let (lo, hi) = th.re_range();
         let phi0 = if lo > 0.0 && hi < std::f64::consts::PI {
             self.half_pi.sub(&cct.div(&st).atan())
         } else if (lo + hi) / 2.0 <= std::f64::consts::FRAC_PI_2 {
@@ -215,22 +214,37 @@ impl<T: Enclosure> Band<T> {
         } else {
             self.pi.sub(&st.div(&d.sub(&cct)).atan().mul_pow2(1))
         };
-        let a = self.s.mul(&root);
-        let b = self.c.mul(&u);
-        let q1 = a.mul(&sin0).add(&b.mul(&phi0)).mul_pow2(1);
-        let inner = if self.brdf {
-            let cos0 = cct.div(&d);
-            let q2 = a
-                .mul(&a)
-                .mul(&sin0.mul(&cos0).add(&phi0))
-                .add(&a.mul(&b).mul(&sin0).mul_pow2(2))
-                .add(&b.mul(&b).mul(&phi0).mul_pow2(1));
-            u.mul(&q2).mul_pow2(1).sub(&self.c.mul(&q1)).mul_pow2(2)
-        } else {
-            q1.mul_pow2(2)
+        let sin_cos0 = self.brdf.then(|| sin0.mul(&cct.div(&d)));
+        let side = |u: &T, root: &T, phi0: &T, reflected: bool| -> T {
+            let a = self.s.mul(root);
+            let b = self.c.mul(u);
+            let q1 = a.mul(&sin0).add(&b.mul(phi0)).mul_pow2(1);
+            let inner = match &sin_cos0 {
+                Some(sc) => {
+                    // sin φ₀·cos φ₀ + φ₀, with cos φ₀ negated on the reflected half.
+                    let lune = if reflected {
+                        phi0.sub(sc)
+                    } else {
+                        sc.add(phi0)
+                    };
+                    let q2 = a
+                        .mul(&a)
+                        .mul(&lune)
+                        .add(&a.mul(&b).mul(&sin0).mul_pow2(2))
+                        .add(&b.mul(&b).mul(phi0).mul_pow2(1));
+                    u.mul(&q2).mul_pow2(1).sub(&self.c.mul(&q1)).mul_pow2(2)
+                }
+                None => q1.mul_pow2(2),
+            };
+            let un1 = match self.power {
+                Some(k) => u.pow_u(k),
+                None => u.ln().mul(&self.n_minus_one).exp(),
+            };
+            un1.mul(&inner)
         };
-        let un1 = u.ln().mul(&self.n_minus_one).exp();
-        un1.mul(&inner).mul(&self.s).mul(&st).mul_pow2(-2)
+        let near = side(&u, &root, &phi0, false);
+        let far = side(&root, &u, &self.pi.sub(&phi0), true);
+        near.add(&far).mul(&self.s).mul(&st).mul_pow2(-2)
     }
 }
 
