@@ -82,6 +82,24 @@ fn the_recurrence_and_the_closed_form_agree_at_integer_n() {
     }
 }
 
+/// The double integral over V near normal light, where its bound once counted the inner
+/// integrals next to the pole (large, of vanishing weight) in full and refused: it now gives a
+/// value, and that value agrees with the half-vector route within the two claims.
+#[test]
+fn the_cross_check_near_normal_light_decides_and_agrees() {
+    for (n, deg) in [
+        (Rational::from((115, 2)), 0.006),
+        (Rational::from(99), 2.169),
+    ] {
+        let lobe = Lobe::BlinnPhongBrdf;
+        let (v, ev) = primary(lobe, &Float::with_val(128, &n), &radians(deg, 192)).unwrap();
+        let (w, ew) = secondary(lobe, &Float::with_val(96, &n), &radians(deg, 160)).unwrap();
+        let gap = Float::with_val(96, &v - &w).abs();
+        let room = Float::with_val(96, &ev + &ew) * 2u32 + Float::with_val(96, v.abs_ref()) * 1e-24;
+        assert!(gap <= room, "n = {n} α = {deg}°: {v} vs over-V {w} ± {ew}");
+    }
+}
+
 #[test]
 fn the_formerly_failing_inputs_succeed() {
     let r = table(

@@ -366,9 +366,12 @@ pub fn v_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
                 failed.set(Some(q.evaluations));
             }
         }
+        // The inner error as it enters the outer integrand, times 2·sin θ: near the pole the
+        // inner integral is large but its weight vanishes.
+        let weighted = Float::with_val(p, &q.error * &st) * 2u32;
         let mut wst = worst.borrow_mut();
-        if q.error > *wst {
-            *wst = q.error.clone();
+        if weighted > *wst {
+            *wst = weighted;
         }
         // ×2 for φ ∈ [π, 2π]; × sin θ for dω.
         q.value * st * 2u32
@@ -408,8 +411,11 @@ pub fn v_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
             source: NotConverged { evaluations },
         });
     }
-    // Each inner error, integrated over θ ∈ [0, π/2] with weight ≤ 2: at most π·worst.
-    err += Float::with_val(p, &*worst.borrow()) * &pi;
+    // Each inner error, weighted as it enters the outer integrand, over θ ∈ [0, π/2]: at most
+    // (π/2)·worst. (The unweighted error times π counted the inner integrals next to the pole,
+    // large but of vanishing weight, in full, and refused values near normal light that the two
+    // routes do agree on.)
+    err += Float::with_val(p, &*worst.borrow()) * &pi / 2u32;
     if !agrees(&err, &total, None, p.saturating_sub(20)) {
         return Err(Error::ErrorBoundTooLarge { part: "over-V" });
     }
