@@ -515,8 +515,9 @@ fn a_rational_exponent_is_carried_exactly() {
     use brdfnorm::albedo::{blinn::h_frame_ball, radians_ball};
     use brdfnorm::numeric::Ball;
     let lobe = Lobe::BlinnPhongBrdf;
-    let low =
-        |p: u32, deg: f64| h_frame_ball(lobe, &Ball::rational(&third, p), &radians_ball(deg, p));
+    let low = |p: u32, deg: f64| {
+        h_frame_ball(lobe, &Ball::rational(&third, p), &radians_ball(deg, p), 24)
+    };
     let e0 = low(64, 0.0).unwrap();
     let exact0 = {
         let n = Float::with_val(q, &third);

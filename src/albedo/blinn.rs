@@ -33,7 +33,12 @@ use crate::numeric::{Ball, CBall, Enclosure, Mag};
 /// # Errors
 /// As [`h_frame_ball`].
 pub fn h_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
-    let e = h_frame_ball(lobe, &Ball::exact(n.clone()), &Ball::exact(alpha.clone()))?;
+    let e = h_frame_ball(
+        lobe,
+        &Ball::exact(n.clone()),
+        &Ball::exact(alpha.clone()),
+        24,
+    )?;
     Ok((e.mid(), e.rad().to_float()))
 }
 
@@ -42,8 +47,10 @@ pub fn h_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
 /// band by [`gauss_legendre_certified`] — its integrand written once over [`Enclosure`] and
 /// evaluated on real balls at enclosed nodes and on disks for the ellipse bounds. So the claim is
 /// a bound, n's own rounding included when the caller passes `Ball::rational(n, p)`. The band
-/// is asked for 2^(24−p) of E; short of that (more than 2¹² panels, none known) the ball is
-/// just wider and the caller's Ziv loop raises the precision.
+/// is asked for 2^(`slack_bits` − p) of E — 24 for a value used as it is, more when a Ziv loop's
+/// guard digits leave room (each bit of slack saves about 1/p of the nodes); short of that (more
+/// than 2¹² panels, none known) the ball is just wider and the caller's Ziv loop raises the
+/// precision.
 ///
 /// ```
 /// use brdfnorm::albedo::blinn::h_frame_ball;
@@ -54,14 +61,14 @@ pub fn h_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
 /// // digits, as the double integral over V gives it).
 /// let p = 160;
 /// let alpha = Ball::pi(p + 64).mul(&Ball::rational(&Rational::from((1, 6)), p + 64));
-/// let e = h_frame_ball(Lobe::BlinnPhongBrdf, &Ball::rational(&Rational::from(37), p), &alpha).unwrap();
+/// let e = h_frame_ball(Lobe::BlinnPhongBrdf, &Ball::rational(&Rational::from(37), p), &alpha, 24).unwrap();
 /// let want = Float::with_val(p, Float::parse("0.4440444368189870949489462").unwrap());
 /// assert!(Float::with_val(p, e.mid_ref() - &want).abs() < 1e-25 && e.rad().to_float() < 1e-30);
 /// ```
 ///
 /// # Errors
 /// A value that is not finite (none is known).
-pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball) -> Result<Ball> {
+pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball, slack_bits: u32) -> Result<Ball> {
     let p = n.prec();
     let brdf = lobe == Lobe::BlinnPhongBrdf;
     // At n's precision: α may carry more bits, which the rest need not pay for.
@@ -99,9 +106,7 @@ pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball) -> Result<Ball> {
         h_frame_f64(lobe, n.mid_ref().to_f64(), alpha.mid_ref().to_f64()).abs(),
     )
     .max(&Float::with_val(p, full.mid_ref().abs_ref()));
-    // 2^(24 − p) of E: the Ziv loop's precision already carries ten guard digits and 24 bits
-    // over the digits asked for, so the decision keeps some 30 bits of them.
-    let tol = scale >> p.saturating_sub(24).max(24);
+    let tol = scale >> p.saturating_sub(slack_bits).max(24);
     let (zero, one) = (Float::with_val(p, 0), Float::with_val(p, 1));
     let q = gauss_legendre_certified(&f, &fz, &zero, &one, p, &tol, 1 << 12);
     let band_ball = Ball::new(q.value, Mag::from_float(&q.error));

@@ -177,6 +177,13 @@ pub struct Row {
     pub agreement_digits: Option<f64>,
 }
 
+/// How far above 2^(−p) of E the Blinn–Phong band's bound may sit inside [`table`]'s Ziv loop:
+/// the loop's precision carries twelve guard digits (40 bits) and 24 bits over the D digits
+/// asked for, so at 2^(44 − p) the bound still lies some 20 bits below the D-th digit — a retry at
+/// doubled precision about once in 10⁶ values, where a bound at 2^(24 − p) took a third more
+/// nodes on every value.
+const ZIV_SLACK_BITS: u32 = 44;
+
 /// Extra bits of α over the working precision: sin α and cos α then round once, and the
 /// rounding of α itself (amplified by up to tan α·(n+2) in E) is out of the way.
 const ALPHA_GUARD: u32 = 64;
@@ -214,7 +221,12 @@ pub fn table(
         let blinn = matches!(lobe, Lobe::BlinnPhong | Lobe::BlinnPhongBrdf);
         if blinn && route == Route::Default {
             // Balls all through: n's rounding and α's are in the radius.
-            let e = blinn::h_frame_ball(lobe, &Ball::rational(n, p), &radians_ball(deg, p))?;
+            let e = blinn::h_frame_ball(
+                lobe,
+                &Ball::rational(n, p),
+                &radians_ball(deg, p),
+                ZIV_SLACK_BITS,
+            )?;
             return Ok(e.to_interval());
         }
         let alpha = radians(deg, p + ALPHA_GUARD);

@@ -447,7 +447,8 @@ fn ellipse_truncation(half_width: &Float, max_abs: &Float, rho: &rug::Rational, 
 /// ones next to it.
 const RHOS: [(u64, u64); 4] = [(8, 1), (4, 1), (2, 1), (3, 2)];
 
-/// The rule orders tried on each panel: a few, so that their enclosed nodes are cached.
+/// The rule orders tried on each panel: a few, so that their enclosed nodes are cached (those
+/// above max(prec/4, 48) are not tried; see [`gauss_legendre_certified`]).
 const ORDERS: [usize; 9] = [8, 12, 16, 24, 32, 48, 64, 96, 128];
 
 /// ∫ₐᵇ f with a proven bound, for f analytic near [a, b]: Gauss–Legendre panels with the
@@ -460,7 +461,7 @@ const ORDERS: [usize; 9] = [8, 12, 16, 24, 32, 48, 64, 96, 128];
 /// is analytic) and gives M ≥ |f| there, so the k-point rule is within
 /// h·64M/(15(1 − ρ⁻²)ρ^(2k)) of the panel's integral. The widest ρ of {8, 4, 2, 3/2} whose disk
 /// is analytic and whose bound meets the panel's share of `tol` (proportional to its width) with
-/// one of the orders {8, …, 64} is used, with the fewest nodes that do, the rule itself evaluated on real balls (`f`) at the enclosed nodes
+/// one of the orders {8, …, 128} up to max(prec/4, 48) is used, with the fewest nodes that do, the rule itself evaluated on real balls (`f`) at the enclosed nodes
 /// ([`gauss_legendre_nodes_enclosed`]) at `prec` bits. A panel on which 2hM already meets the
 /// share counts as 0 ± 2hM (|∫| ≤ 2h·sup|f|); a panel that meets it in no way is bisected. After
 /// `max_panels` panels the rest are bounded by 2hM (∞ where no disk was analytic) and the result
@@ -507,6 +508,11 @@ pub fn gauss_legendre_certified(
     let mut converged = true;
     let mut panels = 0usize;
     let mut stack = vec![(a, b)];
+    // Enclosing a k-point rule's nodes costs some k²·(prec + 1.3k) bit operations, once per
+    // order, against k integrand evaluations per panel: past about prec/4 nodes a panel is
+    // cheaper bisected than served by a larger rule (measured on the albedo band at 25 and 60
+    // digits, where the cap halves and quarters the instructions of a lone grazing value).
+    let max_order = (prec as usize / 4).max(48);
     while let Some((lo, hi)) = stack.pop() {
         let half = Float::with_val_round(prec, &hi - &lo, Round::Up).0 >> 1u32;
         let share = if whole.is_zero() {
@@ -551,6 +557,7 @@ pub fn gauss_legendre_certified(
                 - (1.0 - (-2.0 * ln_rho).exp()).ln();
             if let Some((k, t)) = ORDERS
                 .iter()
+                .filter(|&&k| k <= max_order)
                 .filter(|&&k| ln_head - 2.0 * k as f64 * ln_rho <= ln_share + 1.0)
                 .map(|&k| (k, ellipse_truncation(&half, &m, &rho, k)))
                 .find(|(_, t)| *t <= share)
