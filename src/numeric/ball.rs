@@ -467,21 +467,7 @@ impl Ball {
             return Ball::new(mid, err);
         }
         let base = Mag::from_float(&self.mid).add(&self.rad);
-        let mut power = Mag::from_u64(1);
-        // (|m| + r)^(k−1) by squaring, each product rounded up.
-        let (mut b, mut e) = (base, k - 1);
-        while e > 0 {
-            if e & 1 == 1 {
-                power = power.mul(&b);
-            }
-            b = b.mul(&b);
-            e >>= 1;
-        }
-        let rad = Mag::from_u64(u64::from(k))
-            .mul(&self.rad)
-            .mul(&power)
-            .add(&err);
-        Ball::new(mid, rad)
+        Ball::new(mid, Mag::power_radius(&self.rad, &base, k).add(&err))
     }
 
     /// xʸ = e^(y·ln x) for x > 0; the whole line if x's ball reaches 0 or below.

@@ -319,19 +319,7 @@ impl CBall {
         if self.rad.is_zero() || k == 0 {
             return CBall::from_parts(mid, err);
         }
-        let base = self.abs_upper();
-        let (mut power, mut b, mut e) = (Mag::from_u64(1), base, k - 1);
-        while e > 0 {
-            if e & 1 == 1 {
-                power = power.mul(&b);
-            }
-            b = b.mul(&b);
-            e >>= 1;
-        }
-        let rad = Mag::from_u64(u64::from(k))
-            .mul(&self.rad)
-            .mul(&power)
-            .add(&err);
+        let rad = Mag::power_radius(&self.rad, &self.abs_upper(), k).add(&err);
         CBall::from_parts(mid, rad)
     }
 

@@ -193,6 +193,33 @@ impl Mag {
         (!self.is_zero() && self.is_finite()).then(|| self.exp + i64::from(BITS))
     }
 
+    /// k·r·b^(k−1) rounded up: the mean-value bound on |(m + δ)^k − m^k| for |δ| ≤ r and
+    /// |m| + r ≤ b (the derivative k·z^(k−1) is at most k·b^(k−1) on the segment), shared by
+    /// the real and the complex power.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Mag;
+    /// // 3·2^(−10)·2² = 0.01171875, exactly.
+    /// let r = Mag::power_radius(&Mag::pow2(-10), &Mag::from_u64(2), 3);
+    /// assert_eq!(r.to_float().to_f64(), 0.01171875);
+    /// ```
+    pub fn power_radius(r: &Mag, b: &Mag, k: u32) -> Mag {
+        if k == 0 {
+            return Mag::ZERO;
+        }
+        let mut power = Mag::from_u64(1);
+        // b^(k−1) by squaring, each product rounded up.
+        let (mut base, mut e) = (*b, k - 1);
+        while e > 0 {
+            if e & 1 == 1 {
+                power = power.mul(&base);
+            }
+            base = base.mul(&base);
+            e >>= 1;
+        }
+        Mag::from_u64(u64::from(k)).mul(r).mul(&power)
+    }
+
     /// a + b rounded up.
     ///
     /// ```
