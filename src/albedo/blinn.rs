@@ -164,10 +164,11 @@ impl Band<Ball> {
             one_minus_s: c.mul(c).div(&s.add(&one)),
             two_s: s.mul_pow2(1),
             n_minus_one: n.sub(&one),
-            power: (n.rad().is_zero() && n.mid_ref().is_integer() && *n.mid_ref() >= 1)
-                .then(|| n.mid_ref().to_u32_saturating().map(|k| k - 1))
+            power: (n.rad().is_zero() && n.mid_ref().is_integer())
+                .then(|| n.mid_ref().to_u32_saturating())
                 .flatten()
-                .filter(|&k| k < u32::MAX - 1),
+                .filter(|&k| (1..u32::MAX).contains(&k))
+                .map(|k| k - 1),
             half_pi: pi.mul_pow2(-1),
             pi,
         }
