@@ -146,9 +146,11 @@ struct Band<T> {
     one_minus_s: T,
     two_s: T,
     n_minus_one: T,
-    /// n − 1 when n is an exact integer ≥ 1: u^(n−1) by squarings, a few products where
-    /// exp((n − 1)·ln u) costs two transcendental functions.
-    power: Option<u32>,
+    one: T,
+    /// |n − 1| and whether n − 1 < 0, when n is an exact integer (|n − 1| < 2³²): u^(n−1) by
+    /// squarings (and one division for n ≤ 0), a few products where exp((n − 1)·ln u) costs two
+    /// transcendental functions.
+    power: Option<(u32, bool)>,
     pi: T,
     half_pi: T,
 }
@@ -164,11 +166,16 @@ impl Band<Ball> {
             one_minus_s: c.mul(c).div(&s.add(&one)),
             two_s: s.mul_pow2(1),
             n_minus_one: n.sub(&one),
+            one: one.clone(),
             power: (n.rad().is_zero() && n.mid_ref().is_integer())
-                .then(|| n.mid_ref().to_u32_saturating())
+                .then(|| n.mid_ref().to_integer())
                 .flatten()
-                .filter(|&k| (1..u32::MAX).contains(&k))
-                .map(|k| k - 1),
+                .and_then(|k| k.to_i64())
+                .and_then(|k| {
+                    u32::try_from((k - 1).unsigned_abs())
+                        .ok()
+                        .map(|m| (m, k < 1))
+                }),
             half_pi: pi.mul_pow2(-1),
             pi,
         }
@@ -182,6 +189,7 @@ impl Band<Ball> {
             one_minus_s: f(&self.one_minus_s),
             two_s: f(&self.two_s),
             n_minus_one: f(&self.n_minus_one),
+            one: f(&self.one),
             power: self.power,
             pi: f(&self.pi),
             half_pi: f(&self.half_pi),
@@ -243,7 +251,8 @@ impl<T: Enclosure> Band<T> {
                 None => q1.mul_pow2(2),
             };
             let un1 = match self.power {
-                Some(k) => u.pow_u(k),
+                Some((k, false)) => u.pow_u(k),
+                Some((k, true)) => self.one.div(&u.pow_u(k)),
                 None => u.ln().mul(&self.n_minus_one).exp(),
             };
             un1.mul(&inner)
