@@ -170,12 +170,8 @@ impl Band<Ball> {
             power: (n.rad().is_zero() && n.mid_ref().is_integer())
                 .then(|| n.mid_ref().to_integer())
                 .flatten()
-                .and_then(|k| k.to_i64())
-                .and_then(|k| {
-                    u32::try_from((k - 1).unsigned_abs())
-                        .ok()
-                        .map(|m| (m, k < 1))
-                }),
+                .and_then(|k| (k - 1u32).to_i64())
+                .and_then(|m| Some((u32::try_from(m.unsigned_abs()).ok()?, m < 0))),
             half_pi: pi.mul_pow2(-1),
             pi,
         }
