@@ -181,8 +181,9 @@ pub struct Row {
 /// the loop's precision carries twelve guard digits (40 bits) and 24 bits over the D digits
 /// asked for, so at 2^(44 − p) the bound still lies some 20 bits below the D-th digit — a retry at
 /// doubled precision about once in 10⁶ values, where a bound at 2^(24 − p) took a third more
-/// nodes on every value.
-const ZIV_SLACK_BITS: u32 = 44;
+/// nodes on every value. Derived from the guard digits (at 10/3 bits a digit), so that fewer
+/// guard digits cannot leave the bound above the last digit.
+const ZIV_SLACK_BITS: u32 = 24 + (crate::numeric::precision::GUARD_DIGITS * 10 / 3) as u32 - 20;
 
 /// Extra bits of α over the working precision: sin α and cos α then round once, and the
 /// rounding of α itself (amplified by up to tan α·(n+2) in E) is out of the way.
