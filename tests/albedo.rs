@@ -3,9 +3,12 @@
 //! the maximum check, including a scan that violates the assumption.
 
 use brdfnorm::albedo::maximum::{assess, verdict};
-use brdfnorm::albedo::{Route, both, phong, primary, radians, secondary, table};
+use brdfnorm::albedo::{
+    Route, angle_spread, both, phong, primary, radians, radians_ball, secondary, single, table,
+};
 use brdfnorm::lobe::Lobe;
 use brdfnorm::lobe::float::energy_approx;
+use brdfnorm::numeric::{Ball, Mag};
 use rug::float::Constant;
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -43,7 +46,7 @@ fn phong_closed_form_agrees_with_quadrature_at_oblique_light() {
         for n in [0u32, 1, 2, 5, 10, 37] {
             for deg in [10.0, 45.0, 80.0, 89.0] {
                 let a = radians(deg, P);
-                let closed = phong::closed(lobe, n, &a, P).mid();
+                let closed = phong::closed(lobe, n, &Ball::exact(a.clone()), P).mid();
                 let (quad, err) = phong::r_frame(lobe, &Float::with_val(P, n), &a).unwrap();
                 assert!(rel(&closed, &quad) < 1e-33, "{lobe} n = {n} α = {deg}°");
                 assert!(err.to_f64() < 1e-30);
@@ -53,7 +56,12 @@ fn phong_closed_form_agrees_with_quadrature_at_oblique_light() {
     // Phong n = 0: the lune's area 2(π − α).
     let a = radians(30.0, P);
     let expect = (Float::with_val(P, Constant::Pi) - &a) * 2u32;
-    assert!(rel(&phong::closed(Lobe::Phong, 0, &a, P).mid(), &expect) < 1e-36);
+    assert!(
+        rel(
+            &phong::closed(Lobe::Phong, 0, &Ball::exact(a.clone()), P).mid(),
+            &expect
+        ) < 1e-36
+    );
 }
 
 #[test]
@@ -61,7 +69,7 @@ fn blinn_phong_half_vector_and_direct_integrals_agree() {
     for lobe in [Lobe::BlinnPhongBrdf, Lobe::BlinnPhong] {
         for (n, deg) in [(1.0, 20.0), (10.0, 60.0), (2.5, 85.0), (-1.0, 40.0)] {
             let nf = Float::with_val(96, n);
-            let a = both(lobe, &nf, &radians(deg, 96)).unwrap();
+            let a = both(lobe, &nf, &radians_ball(deg, 96)).unwrap();
             // Two independent computations within 2^-70 of each other.
             assert!(
                 a.lost_bits().is_some_and(|b| b <= 27),
@@ -74,7 +82,7 @@ fn blinn_phong_half_vector_and_direct_integrals_agree() {
     let a = both(
         Lobe::PhongBrdf,
         &Float::with_val(96, 1.5),
-        &radians(50.0, 96),
+        &radians_ball(50.0, 96),
     )
     .unwrap();
     assert!(a.lost_bits().is_some_and(|b| b <= 27));
@@ -244,7 +252,7 @@ fn phong_brdf_energy_does_not_rise_off_the_normal_for_n_at_least_0() {
         let nf = Float::with_val(P, n);
         let mut before: Option<brdfnorm::numeric::Interval> = None;
         for deg in (0..=85).step_by(5) {
-            let e = both(Lobe::PhongBrdf, &nf, &radians(f64::from(deg), P)).unwrap();
+            let e = both(Lobe::PhongBrdf, &nf, &radians_ball(f64::from(deg), P)).unwrap();
             if let Some(b) = &before {
                 assert!(
                     e.hi() <= b.lo(),
@@ -279,10 +287,10 @@ fn phong_brdf_energy_rises_off_the_normal_for_negative_n_below_the_proved_angle(
             let deg = Float::with_val(P, &star * 180u32) / &pi;
             assert!((deg.to_f64() - 18.3).abs() < 0.05, "α* = {deg}°");
         }
-        let e0 = both(Lobe::PhongBrdf, &nf, &Float::with_val(P, 0)).unwrap();
+        let e0 = both(Lobe::PhongBrdf, &nf, &Ball::exact(Float::with_val(P, 0))).unwrap();
         for f in [0.5, 0.99] {
             let a = Float::with_val(P, &star * f);
-            let e = both(Lobe::PhongBrdf, &nf, &a).unwrap();
+            let e = both(Lobe::PhongBrdf, &nf, &Ball::exact(a.clone())).unwrap();
             assert!(e.lo() > e0.hi(), "n = {n}, α = {a}: {e:?} ≤ E(0) = {e0:?}");
         }
     }
@@ -296,13 +304,13 @@ fn phong_brdf_energy_rises_off_the_normal_for_negative_n_below_the_proved_angle(
 fn blinn_phong_brdf_energy_peaks_at_the_normal_exactly_for_positive_n() {
     // 64 bits: the differences are above 10⁻⁴, and the double integral over V is slow.
     let p = 64;
-    let zero = Float::with_val(p, 0);
+    let zero = Ball::exact(Float::with_val(p, 0));
     // (Above n ≈ 100 the double integral over V does not reach its tolerance at 64 bits.)
     for n in [-1.5, -0.5, 0.5, 7.0, 37.25] {
         let nf = Float::with_val(p, n);
         let e0 = both(Lobe::BlinnPhongBrdf, &nf, &zero).unwrap();
         for deg in [3.0, 30.0, 60.0, 85.0] {
-            let e = both(Lobe::BlinnPhongBrdf, &nf, &radians(deg, p)).unwrap();
+            let e = both(Lobe::BlinnPhongBrdf, &nf, &radians_ball(deg, p)).unwrap();
             if n > 0.0 {
                 assert!(e.hi() < e0.lo(), "n = {n}, {deg}°: {e:?} ≥ E(0) = {e0:?}");
             } else {
@@ -360,13 +368,12 @@ fn prove_max_states_each_range_with_its_evidence() {
     match &f[2].evidence {
         Evidence::Ratio {
             lo,
-            certified,
             cross_checked,
             alpha_star_deg,
             ..
         } => {
             assert!(lo.parse::<f64>().unwrap() > 1.0, "{lo}");
-            assert!(*certified && *cross_checked);
+            assert!(*cross_checked);
             let a: f64 = alpha_star_deg.as_ref().unwrap().parse().unwrap();
             assert!((a - 18.31).abs() < 1e-2, "{a}");
         }
@@ -419,12 +426,7 @@ fn prove_max_states_each_range_with_its_evidence() {
         other => panic!("{other:?}"),
     };
     let ends = |e: &Evidence| match e {
-        Evidence::Ratio {
-            lo,
-            hi,
-            certified: false,
-            ..
-        } => (lo.parse::<f64>().unwrap(), hi.parse::<f64>().unwrap()),
+        Evidence::Ratio { lo, hi, .. } => (lo.parse::<f64>().unwrap(), hi.parse::<f64>().unwrap()),
         other => panic!("{other:?}"),
     };
     assert!(rises(&f[0].evidence) && ends(&f[1].evidence).1 < 1.0);
@@ -531,4 +533,118 @@ fn a_rational_exponent_is_carried_exactly() {
     );
     let (e45, fine) = (low(64, 45.0).unwrap(), low(q, 45.0).unwrap());
     assert!(fine.rad() < e45.rad() && e45.contains(fine.mid_ref()));
+}
+
+/// E at an exact float α by the default route, as (value, claim) at 128 bits.
+fn energy_at(lobe: Lobe, n: f64, alpha: &Float) -> (Float, Float) {
+    primary(lobe, &Float::with_val(P, n), alpha).unwrap()
+}
+
+/// The ball m ± r with both ends exact floats.
+fn angle_ball(m: f64, r: f64) -> Ball {
+    Ball::new(
+        Float::with_val(P, m),
+        Mag::from_float(&Float::with_val(64, r)),
+    )
+}
+
+/// The angle's rounding (docs/math.md, "The angle's rounding"): the bound r·sup|E′| holds between
+/// the ends of the ball and its midpoint, E taken at each exact float by the default route. At
+/// n = 0 the bound's constant is met: `phong` E = 2(π − α) has |E′| = 2 exactly, and
+/// `phong-brdf` E = π(1 + cos α)/2 has |E′| = (π/2)·sin α, so a constant a quarter of the stated
+/// one (or smaller) fails here.
+#[test]
+fn the_angle_bound_covers_e_across_the_ball() {
+    let cases = [
+        (Lobe::Phong, 0.0, 0.7),
+        (Lobe::Phong, 0.0, 1.5),
+        (Lobe::PhongBrdf, 0.0, 1.5),
+        (Lobe::PhongBrdf, 0.0, 1.569),
+        (Lobe::Phong, -0.9, 1.2),
+        (Lobe::Phong, -0.5, 0.05),
+        (Lobe::PhongBrdf, -0.75, 1.0),
+        (Lobe::Phong, 2.5, 1.4),
+        (Lobe::PhongBrdf, 37.0, 1.56),
+        (Lobe::Phong, 1000.0, 1.569),
+    ];
+    for (lobe, n, m) in cases {
+        for r in [1e-3, 1e-7] {
+            let ball = angle_ball(m, r);
+            let bound = angle_spread(lobe, &Float::with_val(P, n), &ball);
+            let (mid, cm) = energy_at(lobe, n, &Float::with_val(P, m));
+            for end in [m - r, m + r] {
+                let (e, ce) = energy_at(lobe, n, &Float::with_val(P, end));
+                let gap = Float::with_val(P, &e - &mid).abs();
+                assert!(
+                    gap <= Float::with_val(P, &bound + &cm) + &ce,
+                    "{lobe} n = {n} α = {m} ± {r}: |ΔE| = {gap} > {bound}"
+                );
+            }
+        }
+    }
+    // The constants themselves (to the radius's 30-bit mantissa), at n = 0: 2π·r for both lobes,
+    // π·r/(n + 1)·sinⁿ(m − r) below 0.
+    let r = 1e-6;
+    for lobe in [Lobe::Phong, Lobe::PhongBrdf] {
+        let b = angle_spread(lobe, &Float::with_val(P, 0), &angle_ball(1.0, r));
+        let want = 2.0 * std::f64::consts::PI * r;
+        assert!(
+            b.to_f64() >= want && b.to_f64() < want * (1.0 + 1e-8),
+            "{lobe}: {b}"
+        );
+    }
+    let b = angle_spread(Lobe::Phong, &Float::with_val(P, -0.5), &angle_ball(0.5, r));
+    let want = std::f64::consts::PI * r / 0.5 * (0.5f64 - r).sin().powf(-0.5);
+    assert!((b.to_f64() / want - 1.0).abs() < 1e-8, "{b} against {want}");
+    // An exact angle has no spread; no bound applies where E(α) is infinite off the normal.
+    let exact = Ball::exact(Float::with_val(P, 1));
+    assert_eq!(angle_spread(Lobe::Phong, &Float::with_val(P, 3), &exact), 0);
+    assert!(
+        angle_spread(
+            Lobe::PhongBrdf,
+            &Float::with_val(P, -1),
+            &angle_ball(1.0, r)
+        )
+        .is_infinite()
+    );
+}
+
+/// Every route's enclosure over an angle ball holds E at the ball's ends: the values there come
+/// from the second route (R's frame, the Mallett–Yuksel form, the double integral over V), which
+/// shares no formula with the first. With a radius of 2⁻⁴⁰ E moves by some 10⁻¹³ across the
+/// ball, so an enclosure that took α as the midpoint alone (10⁻³⁵ wide) misses both ends.
+#[test]
+fn an_angle_ball_is_enclosed_at_both_its_ends() {
+    let r = (2.0f64).powi(-40);
+    let cases = [
+        (Lobe::Phong, 7.0, 0.9),
+        (Lobe::Phong, 2.5, 1.3),
+        (Lobe::PhongBrdf, 0.5, 0.4),
+        (Lobe::PhongBrdf, 12.0, 1.5),
+        (Lobe::BlinnPhong, 10.0, 1.0),
+        (Lobe::BlinnPhongBrdf, 2.5, 1.2),
+    ];
+    for (lobe, n, m) in cases {
+        let p = if lobe == Lobe::BlinnPhong || lobe == Lobe::BlinnPhongBrdf {
+            96
+        } else {
+            P
+        };
+        let nf = Float::with_val(p, n);
+        let ball = angle_ball(m, r);
+        let e = single(lobe, &nf, &ball).unwrap();
+        // The cross-checked enclosure holds the ends too (it widens the first one).
+        let crossed = both(lobe, &nf, &ball).unwrap();
+        assert!(e.radius() < 1e-9, "{lobe} n = {n}: {e:?}");
+        for end in [m - r, m + r] {
+            let (v, claim) = secondary(lobe, &nf, &Float::with_val(p, end)).unwrap();
+            assert!(claim < 1e-20, "{lobe} n = {n} α = {end}: claim {claim}");
+            for enc in [&e, &crossed] {
+                assert!(
+                    enc.lo() < &v && &v < enc.hi(),
+                    "{lobe} n = {n} α = {end}: {v} outside {enc:?}"
+                );
+            }
+        }
+    }
 }

@@ -5,6 +5,7 @@
 
 use brdfnorm::albedo::{Route, blinn, phong, primary, radians, secondary, table};
 use brdfnorm::lobe::Lobe;
+use brdfnorm::numeric::Ball;
 use proptest::prelude::*;
 use rug::ops::Pow;
 use rug::{Float, Rational};
@@ -71,7 +72,7 @@ fn the_recurrence_and_the_closed_form_agree_at_integer_n() {
         for n in (0u32..=40).chain([100, 333, 1000]) {
             for deg in [0.0, 1.0, 20.0, 45.0, 46.0, 70.0, 89.9] {
                 let a = radians(deg, p + 64);
-                let r = phong::closed(lobe, n, &a, p);
+                let r = phong::closed(lobe, n, &Ball::exact(a.clone()), p);
                 let (m, err) = phong::mallett_yuksel(lobe, &Float::with_val(p, n), &a).unwrap();
                 let gap = Float::with_val(p, r.mid() - &m).abs();
                 let claim = err + r.radius();

@@ -7,6 +7,7 @@
 use brdfnorm::albedo::compensation::{Quantity, Table, table};
 use brdfnorm::albedo::{phong, secondary};
 use brdfnorm::lobe::Lobe;
+use brdfnorm::numeric::Ball;
 use brdfnorm::report::compensation::{Format, render};
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 use rug::{Float, Rational};
@@ -32,7 +33,7 @@ fn entries_are_the_correctly_rounded_values_of_other_routes() {
     for (i, n) in [0u32, 1, 2, 7, 64].iter().enumerate() {
         for (j, mu) in t.mu.iter().enumerate() {
             let alpha = Float::with_val(320, Float::with_val(320, *mu).acos_ref());
-            let e = phong::closed(Lobe::PhongBrdf, *n, &alpha, 256).mid();
+            let e = phong::closed(Lobe::PhongBrdf, *n, &Ball::exact(alpha), 256).mid();
             let want = f32_of(&Float::with_val(256, e.recip_ref()));
             assert_eq!(
                 t.values[i][j].to_bits(),

@@ -8,6 +8,7 @@ use brdfnorm::albedo::box_check::{CheckError, NBox, check};
 use brdfnorm::albedo::branch_and_bound::{Verdict, prove};
 use brdfnorm::albedo::{both, single};
 use brdfnorm::lobe::Lobe;
+use brdfnorm::numeric::Ball;
 use rug::{Float, Rational};
 
 fn r(s: &str) -> Rational {
@@ -19,8 +20,8 @@ fn true_margin(lobe: Lobe, n: &Rational, deg: &Rational) -> (f64, f64) {
     let p = 128;
     let nf = Float::with_val(p, n);
     let a = Float::with_val(p, Float::with_val(p, rug::float::Constant::Pi) * deg) / 180u32;
-    let e = single(lobe, &nf, &a).unwrap();
-    let e0 = single(lobe, &nf, &Float::with_val(p, 0)).unwrap();
+    let e = single(lobe, &nf, &Ball::exact(a)).unwrap();
+    let e0 = single(lobe, &nf, &Ball::exact(Float::with_val(p, 0))).unwrap();
     let m = e0.sub(&e).div(&e0);
     (m.lo().to_f64(), m.hi().to_f64())
 }
@@ -100,8 +101,8 @@ fn lobes_whose_energy_rises_off_the_normal_are_refuted_at_a_confirmed_point() {
         let nf = Float::with_val(p, &n);
         let alpha =
             Float::with_val(p, Float::with_val(p, rug::float::Constant::Pi) * &deg) / 180u32;
-        let e = both(lobe, &nf, &alpha).unwrap();
-        let e0 = both(lobe, &nf, &Float::with_val(p, 0)).unwrap();
+        let e = both(lobe, &nf, &Ball::exact(alpha)).unwrap();
+        let e0 = both(lobe, &nf, &Ball::exact(Float::with_val(p, 0))).unwrap();
         assert!(e.lo() > e0.hi(), "{lobe} at {w:?}: {e:?} vs {e0:?}");
         // And the witness's enclosure of (E(0) − E(α))/E(0) holds their value.
         let m = e0.sub(&e).div(&e0).mid().to_f64();
@@ -117,8 +118,8 @@ fn lobes_whose_energy_rises_off_the_normal_are_refuted_at_a_confirmed_point() {
         let deg = r(&w.alpha_deg);
         let alpha =
             Float::with_val(p, Float::with_val(p, rug::float::Constant::Pi) * &deg) / 180u32;
-        let e = single(lobe, &nf, &alpha).unwrap();
-        let e0 = single(lobe, &nf, &Float::with_val(p, 0)).unwrap();
+        let e = single(lobe, &nf, &Ball::exact(alpha)).unwrap();
+        let e0 = single(lobe, &nf, &Ball::exact(Float::with_val(p, 0))).unwrap();
         let m = e0.sub(&e).div(&e0).mid().to_f64();
         let (lo, hi): (f64, f64) = (w.margin[0].parse().unwrap(), w.margin[1].parse().unwrap());
         assert!(lo <= m && m <= hi && hi < 0.0, "{lobe}: {m} outside {w:?}");

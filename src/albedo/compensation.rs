@@ -11,9 +11,10 @@
 use rug::{Float, Rational};
 use serde::Serialize;
 
-use super::{ALPHA_GUARD, Error, Result, single};
+use super::{ALPHA_GUARD, Error, Result, at_exponent, single};
 use crate::lobe::Lobe;
 use crate::numeric::binary::{Binary, round_binary};
+use crate::numeric::{Ball, Interval};
 
 /// The most samples per row, and the most rows, a table takes.
 pub const MAX_SAMPLES: usize = 4096;
@@ -111,16 +112,18 @@ pub fn table(
     })
 }
 
-/// One entry, correctly rounded to f32: α = arccos μ carries [`ALPHA_GUARD`] extra bits, as in
-/// [`super::table`].
+/// One entry, correctly rounded to f32: α = arccos μ enclosed at [`ALPHA_GUARD`] extra bits and n
+/// exact, as in [`super::table`].
 fn entry(lobe: Lobe, n: &Rational, mu: &Rational, quantity: Quantity) -> Result<f32> {
     let v = round_binary::<Error, _>(Binary::F32, |p| {
-        let nf = Float::with_val(p, n);
-        let alpha = Float::with_val(p + ALPHA_GUARD, mu).acos();
-        let e = single(lobe, &nf, &alpha)?;
+        let alpha = Ball::from_interval(&Interval::rational(mu, p + ALPHA_GUARD).acos());
+        let e = at_exponent(n, p, |nf| single(lobe, nf, &alpha))?;
         Ok(match quantity {
             Quantity::InverseEnergy => e.recip(),
-            Quantity::Ratio => e.div(&single(lobe, &nf, &Float::with_val(p, 0))?),
+            Quantity::Ratio => {
+                let zero = Ball::exact(Float::with_val(p, 0));
+                e.div(&at_exponent(n, p, |nf| single(lobe, nf, &zero))?)
+            }
         })
     })?;
     // The Ziv loop rounded to the nearest f32, so this conversion is exact.

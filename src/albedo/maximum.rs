@@ -14,9 +14,9 @@ use rug::{Float, Rational};
 use serde::Serialize;
 
 use super::{Error, Result};
-use super::{both, energy_scan, primary, radians, ratio_fast};
+use super::{both, energy_scan, primary, radians_ball, ratio_fast};
 use crate::lobe::Lobe;
-use crate::numeric::round_to_digits;
+use crate::numeric::{Ball, round_to_digits};
 
 /// The largest exponent the maximum check takes: the 64-bit scan resolves the peak of E(α)/E(0)
 /// to well within its width up to here.
@@ -213,12 +213,12 @@ pub fn verdict(lobe: Lobe, n: f64) -> Result<Verdict> {
         let nn = n;
         let ratio = round_to_digits::<Error, _>(30, 8, |p| {
             let nf = Float::with_val(p, nn);
-            let a = both(lobe, &nf, &radians(max_at, p))?;
-            Ok(a.div(&both(lobe, &nf, &Float::with_val(p, 0))?))
+            let a = both(lobe, &nf, &radians_ball(max_at, p))?;
+            Ok(a.div(&both(lobe, &nf, &Ball::exact(Float::with_val(p, 0)))?))
         })?;
         let factor = round_to_digits::<Error, _>(30, 8, |p| {
             let nf = Float::with_val(p, nn);
-            Ok(both(lobe, &nf, &radians(max_at, p))?.recip())
+            Ok(both(lobe, &nf, &radians_ball(max_at, p))?.recip())
         })?;
         (Some(ratio.to_string()), Some(factor.to_string()))
     };

@@ -87,7 +87,7 @@ pub fn primary(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
     match lobe {
         Lobe::Phong | Lobe::PhongBrdf => match integer(n) {
             Some(k) => {
-                let e = phong::closed(lobe, k, alpha, n.prec());
+                let e = phong::closed(lobe, k, &Ball::exact(alpha.clone()), n.prec());
                 Ok((e.mid(), e.radius()))
             }
             None => phong::mallett_yuksel(lobe, n, alpha),
@@ -130,26 +130,106 @@ fn enclose(value: Float, claim: &Float, prec: u32) -> Interval {
     Interval::around(&Float::with_val(prec, value), &err)
 }
 
-/// An enclosure of E(α) by the default route: [`primary`]'s value and claim.
+/// An enclosure of E(α) by the default route for every α in the ball `alpha` (an angle such as
+/// [`radians_ball`] gives, its rounding in the radius), at `n`'s precision: the recurrence of
+/// [`phong::closed`] on the ball's interval for integer n ≥ 0 of the Phong lobes, Mallett and
+/// Yuksel's form at the midpoint widened by [`angle_spread`] for other n, [`blinn::h_frame_ball`]
+/// on the ball for the Blinn–Phong lobes. Every part is a bound, so the enclosure is one.
 ///
 /// # Errors
 /// As [`primary`].
-pub fn single(lobe: Lobe, n: &Float, alpha: &Float) -> Result<Interval> {
-    let (a, ea) = primary(lobe, n, alpha)?;
-    Ok(enclose(a, &ea, n.prec()))
+///
+/// ```
+/// use brdfnorm::albedo::{radians_ball, single};
+/// use brdfnorm::lobe::Lobe;
+/// use rug::Float;
+/// use rug::float::Constant;
+/// // Phong n = 0 is the lune's area 2(π − α): 5π/3 at 30°, which the enclosure holds.
+/// let e = single(Lobe::Phong, &Float::with_val(128, 0), &radians_ball(30.0, 128)).unwrap();
+/// assert!(e.contains(&(Float::with_val(300, Constant::Pi) * 5u32 / 3u32)));
+/// ```
+pub fn single(lobe: Lobe, n: &Float, alpha: &Ball) -> Result<Interval> {
+    let p = n.prec();
+    match lobe {
+        Lobe::Phong | Lobe::PhongBrdf => match integer(n) {
+            Some(k) => Ok(phong::closed(lobe, k, alpha, p)),
+            None => {
+                let (a, ea) = phong::mallett_yuksel(lobe, n, alpha.mid_ref())?;
+                let spread = angle_spread(lobe, n, alpha);
+                Ok(enclose(a, &Float::with_val(64, &ea + &spread), p))
+            }
+        },
+        _ => {
+            let e = blinn::h_frame_ball(lobe, &Ball::exact(n.clone()), alpha, 24)?;
+            Ok(e.to_interval())
+        }
+    }
 }
 
-/// E(α) from two independent computations at `n`'s precision: the value of (a) enclosed with
-/// radius |a − b| + both claims.
+/// A bound on |E(α′) − E(α)| for the Phong lobes over the ball α = m ± r, rounded up: r times a
+/// bound on |E′| (docs/math.md, § Directional energy, "The angle's rounding"). E depends on α
+/// only through the angle between N and R, so turning N about the axis normal to both moves α
+/// and leaves the lobe in place; the horizon's great circle then sweeps at speed at most 1, and
+///
+/// - `phong`: |E′| ≤ ∫ over the horizon of (R·V)₊ⁿ ds ≤ 2π for n ≥ 0; for −1 < n < 0, on the
+///   horizon R·V = sin α·cos φ and cos φ ≥ 1 − 2φ/π give π·sinⁿα/(n + 1), largest at the ball's
+///   lower end;
+/// - `phong-brdf`: the weight N·V vanishes on the horizon, and its own rate of change is a
+///   cosine, so |E′| ≤ ∫ over the sphere of (R·V)₊ⁿ = 2π/(n + 1) for n > −1.
+///
+/// Zero for an exact α; infinite where no bound applies (n ≤ −1 of `phong-brdf`, where E(α) is
+/// itself infinite off the normal, a ball reaching 0 for n < 0 of `phong`, or a Blinn–Phong lobe,
+/// whose routes take the ball themselves).
+///
+/// ```
+/// use brdfnorm::albedo::angle_spread;
+/// use brdfnorm::lobe::Lobe;
+/// use brdfnorm::numeric::{Ball, Mag};
+/// use rug::Float;
+/// // α = 0.5 ± 2⁻³⁰ for Phong n = 8: at most 2π·2⁻³⁰.
+/// let a = Ball::new(Float::with_val(64, 0.5), Mag::pow2(-30));
+/// let s = angle_spread(Lobe::Phong, &Float::with_val(64, 8), &a);
+/// assert!(s >= 6.283185307 / 1073741824.0 && s < 6.2832 / 1073741824.0);
+/// ```
+pub fn angle_spread(lobe: Lobe, n: &Float, alpha: &Ball) -> Float {
+    let q = 64;
+    if alpha.rad().is_zero() {
+        return Float::with_val(q, 0);
+    }
+    let inf = Float::with_val(q, rug::float::Special::Infinity);
+    let nb = Ball::exact(n.clone()).with_prec(q);
+    let n1 = nb.add(&Ball::exact(Float::with_val(q, 1)));
+    let two_pi = Ball::pi(q).mul_pow2(1);
+    let bound = match lobe {
+        Lobe::Phong if *n >= 0 => two_pi,
+        Lobe::Phong if *n > -1 => {
+            let lo = alpha.ends(q).0;
+            if lo <= 0 {
+                return inf;
+            }
+            Ball::pi(q).mul(&Ball::exact(lo).sin().pow(&nb)).div(&n1)
+        }
+        Lobe::PhongBrdf if *n > -1 => two_pi.div(&n1),
+        _ => return inf,
+    };
+    let (_, m) = bound.ends(q);
+    Float::with_val_round(q, &m * &alpha.rad().to_float(), rug::float::Round::Up).0
+}
+
+/// E(α) from two independent computations at `n`'s precision, for every α in the ball: the
+/// enclosure of [`single`] widened by |a − b| + b's claim, with b the second route ([`secondary`])
+/// at the ball's midpoint. The widened enclosure holds E wherever [`single`]'s does; the gap shows
+/// how far the routes agree.
 ///
 /// # Errors
 /// As [`secondary`].
-pub fn both(lobe: Lobe, n: &Float, alpha: &Float) -> Result<Interval> {
+pub fn both(lobe: Lobe, n: &Float, alpha: &Ball) -> Result<Interval> {
     let prec = n.prec();
-    let (a, ea) = primary(lobe, n, alpha)?;
-    let (b, eb) = secondary(lobe, n, alpha)?;
-    let diff = Float::with_val(prec, &a - &b).abs() + ea + eb;
-    Ok(enclose(a, &diff, prec))
+    let a = single(lobe, n, alpha)?;
+    let (b, eb) = secondary(lobe, n, alpha.mid_ref())?;
+    let m = a.mid();
+    let diff = Float::with_val(prec, &m - &b).abs() + eb + a.radius();
+    Ok(enclose(m, &diff, prec))
 }
 
 /// How [`table`] computes each value.
@@ -185,8 +265,9 @@ pub struct Row {
 /// guard digits cannot leave the bound above the last digit.
 const ZIV_SLACK_BITS: u32 = 24 + (crate::numeric::precision::GUARD_DIGITS * 10 / 3) as u32 - 20;
 
-/// Extra bits of α over the working precision: sin α and cos α then round once, and the
-/// rounding of α itself (amplified by up to tan α·(n+2) in E) is out of the way.
+/// Extra bits of α's ball over the working precision: sin α and cos α then round once, and the
+/// ball's radius (which enters E at most 2π times over, [`angle_spread`]) stays some 60 bits
+/// below the working precision's last bit.
 const ALPHA_GUARD: u32 = 64;
 
 /// E(α), E(α)/E(0) to `digits` correctly rounded digits for each angle, by `route`. The Ziv loop
@@ -230,7 +311,7 @@ pub fn table(
             )?;
             return Ok(e.to_interval());
         }
-        let alpha = radians(deg, p + ALPHA_GUARD);
+        let alpha = radians_ball(deg, p);
         at_exponent(n, p, |nf| match route {
             Route::Default => single(lobe, nf, &alpha),
             Route::CrossCheck => both(lobe, nf, &alpha),
@@ -293,7 +374,7 @@ pub fn radians_ball(deg: f64, prec: u32) -> Ball {
 /// otherwise the hull of f(n↓).hi and f(n↑).lo — E(α) is non-increasing in n for every lobe and
 /// angle, since each integrand is a power uⁿ of some u ∈ [0, 1] times a weight ≥ 0 on a domain
 /// that does not depend on n. So a rational such as 1/3 is carried exactly, not rounded.
-fn at_exponent(
+pub(crate) fn at_exponent(
     n: &rug::Rational,
     prec: u32,
     f: impl Fn(&Float) -> Result<Interval>,

@@ -14,12 +14,11 @@
 //!   crossing in u = N·H: E(α) − E(0) = ∫ (uⁿ − u₀ⁿ)·D(u) du with D ≥ 0 below u₀ = 1/√2 and
 //!   ≤ 0 above; the evidence is, where refuted, a certified counterexample from the interval
 //!   route ([`super::branch_and_bound`]), and where proved E(30°)/E(0) in the middle of the
-//!   range by both computations, labelled an estimate (n and 30° are rounded to the working
-//!   precision outside the enclosure);
+//!   range by both computations, enclosed (n exact, 30° in a ball, the band's bound proven);
 //! - `blinn-phong-brdf`: proved for n ≥ 0 (flat at n = 0) and refuted for n < 0, by dominance:
 //!   the mass M_α(t) of N·V dω above N·H = t is at most M₀(t) for every t (the bathtub principle
 //!   with Theorem 5's bound), and E(α) − E(0) = n∫ s^(n−1)(M_α − M₀) ds; the evidence is the same
-//!   estimate as for `blinn-phong`.
+//!   enclosure as for `blinn-phong`.
 //!
 //! Where E(0) itself is infinite (`phong` at n ≤ −1, `phong-brdf` at n ≤ −2) there is nothing to
 //! normalize, and the range is reported as such.
@@ -29,10 +28,10 @@ use rug::ops::Pow;
 use rug::{Float, Rational};
 use serde::Serialize;
 
-use super::{Result, both, radians, single};
+use super::{Result, at_exponent, both, radians_ball, single};
 
 use crate::lobe::Lobe;
-use crate::numeric::Interval;
+use crate::numeric::{Ball, Interval};
 
 /// Bits of the evidence's enclosures (at least).
 const PREC: u32 = 128;
@@ -107,8 +106,6 @@ pub enum Evidence {
         /// The lower end of E(α)/E(0) − 1, 6 digits rounded down: the gain, when it is too small
         /// for `lo` to show.
         excess_lo: String,
-        /// Whether both computations' bounds are rigorous (the Phong lobes), or estimates.
-        certified: bool,
         /// Whether the second, independent computation took part.
         cross_checked: bool,
     },
@@ -274,18 +271,27 @@ fn end(x: &Float, up: bool) -> String {
 fn ratio(
     lobe: Lobe,
     n: &Rational,
-    alpha: &dyn Fn(u32) -> Float,
+    alpha: &dyn Fn(u32) -> Ball,
     star: Option<String>,
     prec: u32,
 ) -> Result<Evidence> {
-    let nf = Float::with_val(prec, n);
-    let (a, zero) = (alpha(prec), Float::with_val(prec, 0));
+    let (a, zero) = (alpha(prec), Ball::exact(Float::with_val(prec, 0)));
+    // n exactly (a rational such as 1/3 by the hull at its two roundings), α in its ball.
+    let energy = |x: &Ball, cross: bool| {
+        at_exponent(n, prec, |nf| {
+            if cross {
+                both(lobe, nf, x)
+            } else {
+                single(lobe, nf, x)
+            }
+        })
+    };
     let pair =
-        |f: &dyn Fn(&Float) -> Result<Interval>| -> Result<Interval> { Ok(f(&a)?.div(&f(&zero)?)) };
-    let crossed = (prec <= 512).then(|| pair(&|x| both(lobe, &nf, x)));
+        |cross: bool| -> Result<Interval> { Ok(energy(&a, cross)?.div(&energy(&zero, cross)?)) };
+    let crossed = (prec <= 512).then(|| pair(true));
     let (q, cross) = match crossed {
         Some(Ok(q)) => (q, true),
-        _ => (pair(&|x| single(lobe, &nf, x))?, false),
+        _ => (pair(false)?, false),
     };
     let above_one = if *q.lo() > 1 {
         Some(true)
@@ -297,14 +303,13 @@ fn ratio(
     let excess = Float::with_val(prec, q.lo() - 1u32);
     Ok(Evidence::Ratio {
         n: n.to_string(),
-        alpha_deg: degrees(&a),
+        alpha_deg: degrees(a.mid_ref()),
         alpha_star_deg: star,
         lo: end(q.lo(), false),
         hi: end(q.hi(), true),
         bits: prec,
         above_one,
         excess_lo: excess.to_string_radix_round(10, Some(6), rug::float::Round::Down),
-        certified: matches!(lobe, Lobe::Phong | Lobe::PhongBrdf),
         cross_checked: cross,
     })
 }
@@ -333,7 +338,7 @@ fn non_increasing(lobe: Lobe, n: &Rational) -> Result<bool> {
     let nf = Float::with_val(PREC, n);
     let mut before: Option<Interval> = None;
     for deg in (0..=85u32).step_by(5) {
-        let e = both(lobe, &nf, &radians(f64::from(deg), PREC))?;
+        let e = both(lobe, &nf, &radians_ball(f64::from(deg), PREC))?;
         if before.as_ref().is_some_and(|b| e.hi() > b.lo()) {
             return Ok(false);
         }
@@ -393,7 +398,13 @@ pub fn findings(
                         bits,
                     }
                 } else {
-                    ratio(lobe, &mid, &|p| Float::with_val(p, &a), Some(star), bits)?
+                    ratio(
+                        lobe,
+                        &mid,
+                        &|p| Ball::exact(Float::with_val(p, &a)),
+                        Some(star),
+                        bits,
+                    )?
                 }
             }
             (_, Route::Divergence) => Evidence::Infinite,
@@ -408,11 +419,11 @@ pub fn findings(
                         alpha_deg: w.alpha_deg,
                         margin: w.margin,
                     },
-                    None => ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?,
+                    None => ratio(lobe, &mid, &|p| radians_ball(30.0, p), None, PREC)?,
                 }
             }
             (_, Route::SingleCrossing | Route::Dominance) => {
-                ratio(lobe, &mid, &|p| radians(30.0, p), None, PREC)?
+                ratio(lobe, &mid, &|p| radians_ball(30.0, p), None, PREC)?
             }
             _ => Evidence::Exact,
         };

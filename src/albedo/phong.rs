@@ -24,8 +24,8 @@ use rug::ops::Pow;
 use super::Result;
 use super::integrals::power_tail;
 use crate::lobe::Lobe;
-use crate::numeric::Interval;
 use crate::numeric::quadrature::tanh_sinh;
+use crate::numeric::{Ball, Interval};
 
 /// H_m = ∫_(−π/2)^(π/2) cos^m s ds for m = 0…k, enclosed: H₀ = π, H₁ = 2,
 /// H_m = (m−1)/m·H_(m−2).
@@ -39,26 +39,23 @@ fn wallis(k: u32, prec: u32) -> Vec<Interval> {
     h
 }
 
-/// An enclosure of E(α) in closed form for integer n ≥ 0, at `prec` bits, by the recurrence of
-/// the module docs in interval arithmetic. α is taken as given, widened by 8·2^(−q)·|α| at its own
-/// precision q (4 to 8 ulps) for the roundings of [`super::radians`] (α may carry more bits than
-/// `prec`, so that
-/// sin α and cos α are tight). Every term is positive: the enclosure stays a few ulps per step
-/// wide.
+/// An enclosure of E(α) in closed form for integer n ≥ 0, at `prec` bits, for every α in the ball
+/// `alpha`, by the recurrence of the module docs in interval arithmetic on the ball's interval (α
+/// may carry more bits than `prec`, so that sin α and cos α are tight). Every term is positive:
+/// the enclosure stays a few ulps per step wide.
 ///
 /// ```
-/// use brdfnorm::albedo::{phong::closed, radians};
+/// use brdfnorm::albedo::{phong::closed, radians_ball};
 /// use brdfnorm::lobe::Lobe;
 /// use rug::Float;
 /// use rug::float::Constant;
 /// // Phong n = 0 is the lune's area 2(π − α); at α = 30°, 5π/3.
-/// let e = closed(Lobe::Phong, 0, &radians(30.0, 192), 128);
+/// let e = closed(Lobe::Phong, 0, &radians_ball(30.0, 128), 128);
 /// assert!(e.contains(&(Float::with_val(300, Constant::Pi) * 5u32 / 3u32)));
 /// ```
-pub fn closed(lobe: Lobe, n: u32, alpha: &Float, prec: u32) -> Interval {
+pub fn closed(lobe: Lobe, n: u32, alpha: &Ball, prec: u32) -> Interval {
     let p = prec;
-    let slack = Float::with_val(64, alpha.abs_ref()) >> (alpha.prec() - 3);
-    let a = Interval::around(alpha, &slack);
+    let a = alpha.to_interval();
     let (s, c) = a.sin_cos_quarter();
     let (s, c, a) = (s.with_prec(p), c.with_prec(p), a.with_prec(p));
     let top = if lobe == Lobe::PhongBrdf { n + 1 } else { n };

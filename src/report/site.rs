@@ -542,10 +542,7 @@ fn albedo_pages() -> Result<Vec<Page>> {
          this page: the boxes of `phong-brdf` on that range, each coloured by its certified \
          margin.\n\n\
          What remains open: the route stops at α = 5° (`--from-deg` moves it). Every margin \
-         vanishes like α² as α → 0, so the strip (0°, 5°) rests on the theorems alone. The \
-         Blinn–Phong ratios printed above are labelled estimates: their quadratures now bound \
-         their error, but n and the 30° angle are rounded to the working precision outside the \
-         enclosure. The interval route does not use them.\n"
+         vanishes like α² as α → 0, so the strip (0°, 5°) rests on the theorems alone.\n"
     );
     let run = crate::albedo::branch_and_bound::prove(
         Lobe::PhongBrdf,

@@ -752,15 +752,13 @@ pub fn peak_text(findings: &[crate::albedo::peak::Finding]) -> String {
                 bits,
                 above_one,
                 excess_lo,
-                certified,
                 cross_checked,
             } => format!(
                 "{} at n = {}: E({alpha_deg}°)/E(0) ∈ [{lo}, {hi}] at {bits} bits{}{}{}",
-                match (certified, above_one) {
-                    (true, Some(true)) => "certified counterexample",
-                    (true, Some(false)) => "enclosure below 1",
-                    (true, None) => "enclosure that does not separate the ratio from 1",
-                    (false, _) => "estimate (not a bound)",
+                match above_one {
+                    Some(true) => "certified counterexample",
+                    Some(false) => "enclosure below 1",
+                    None => "enclosure that does not separate the ratio from 1",
                 },
                 n.replace('-', "−"),
                 if *above_one == Some(true) && (lo == "1" || lo.starts_with("1.000")) {
