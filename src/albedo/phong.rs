@@ -148,12 +148,13 @@ pub fn r_frame(lobe: Lobe, n: &Float, alpha: &Float) -> Result<(Float, Float)> {
 /// ```
 /// use brdfnorm::albedo::phong::{closed, mallett_yuksel};
 /// use brdfnorm::lobe::Lobe;
+/// use brdfnorm::numeric::Ball;
 /// use rug::Float;
 /// // At integer n it agrees with the recurrence of `closed`, an independent route.
 /// let (p, a) = (128, Float::with_val(128, 0.7));
 /// for lobe in [Lobe::Phong, Lobe::PhongBrdf] {
 ///     let (e, err) = mallett_yuksel(lobe, &Float::with_val(p, 7), &a).unwrap();
-///     let r = closed(lobe, 7, &a, p);
+///     let r = closed(lobe, 7, &Ball::exact(a.clone()), p);
 ///     assert!(err < 1e-34 && Float::with_val(p, &e - r.mid()).abs() <= err + r.radius());
 /// }
 /// ```
