@@ -7,8 +7,8 @@ use brdfnorm::lobe::Lobe;
 use brdfnorm::lobe::float::{ExactValue, exact_approx};
 use brdfnorm::numeric::Ball;
 use brdfnorm::numeric::quadrature::{
-    PeakMap, Quadrature, gauss_laguerre_mp, gauss_laguerre_nodes_mp, gauss_legendre_mp,
-    gauss_legendre_nodes_mp, gauss_legendre_poly_mp, peak_laguerre_mp, romberg_mp, tanh_sinh,
+    Claim, Quadrature, gauss_laguerre_bounded, gauss_laguerre_nodes_mp, gauss_legendre_mp,
+    gauss_legendre_nodes_mp, gauss_legendre_poly_mp, peak_laguerre_bounded, romberg_mp, tanh_sinh,
 };
 use proptest::prelude::*;
 use rug::float::Constant;
@@ -258,26 +258,64 @@ fn peak_laguerre_is_honest_and_flags_the_cut_off_tail() {
     // Where the tail is below the target, the rule converges: n = 10⁴ to 100 digits with 48 nodes.
     assert!(peak_bp_brdf(10000, 48, PREC, PREC - 24).converged);
     // And Phong's tⁿ is mapped to a constant: exact with the fewest nodes.
-    let m = Float::with_val(PREC, 37);
-    let zero = Float::with_val(PREC, 0);
-    let one_f = |u: &Float| Float::with_val(u.prec(), 1);
-    let map = PeakMap {
-        m: &m,
-        g: &one_f,
-        lower: &zero,
-        g_bound: &zero,
-    };
-    let q = peak_laguerre_mp(&map, 4, PREC, PREC - 24);
-    assert!(q.converged);
+    let (m, zero) = (Float::with_val(PREC, 37), Float::with_val(PREC, 0));
+    let q = peak_laguerre_bounded(&m, &[Float::with_val(PREC, 1)], &zero, 4, PREC, PREC - 24);
+    assert!(q.converged && q.claim == Claim::Bound, "{q:?}");
     honest(&q, &exact(Lobe::Phong, 37), "peak Laguerre on Phong n = 37");
 }
 
+/// The Gauss–Laguerre tube bound (k!)²·M_ρ/ρ^(2k) against the exact error of ∫₀^∞ e^(−σ)e^(−σ/2)
+/// = 2/3 and ∫₀^∞ e^(−σ)cos σ = 1/2 (|e^(−z/2)| ≤ e^(ρ/2) and |cos z| ≤ cosh ρ on the tube): a
+/// bound at every order, and for e^(−σ/2), whose every derivative has one sign, not a vacuous one
+/// — within 10⁶ of the error the rule makes up to k = 16 (a bound that forgot a factor (k!)² or
+/// ρ^(2k) fails one side or the other; at higher k the remainder's unknown e^(−ξ/2) widens the
+/// gap, as ξ moves out with the nodes). (cos σ's rule error cancels far below the remainder's
+/// size, so only its bound is checked.)
 #[test]
-fn laguerre_rule_flags_a_non_smooth_integrand() {
-    // ∫₀^∞ e^(−x)|x − 1| dx = 2/e: the kink at x = 1 defeats the polynomial rule's convergence.
-    let h = |x: &Float| Float::with_val(x.prec(), x - 1u32).abs();
-    let q = gauss_laguerre_mp(&h, 64, PREC, PREC - 24);
-    assert!(!q.converged);
+fn the_laguerre_tube_bound_holds_and_is_not_vacuous() {
+    let up = rug::float::Round::Up;
+    let exp_half = |s: &Ball| s.mul_pow2(-1).neg().exp();
+    let tube_exp = |rho: &Float| {
+        let half = Float::with_val_round(64, rho / 2u32, up).0;
+        Float::with_val_round(64, half.exp_ref(), up).0
+    };
+    let cos = |s: &Ball| s.cos();
+    let tube_cos = |rho: &Float| Float::with_val_round(64, rho.cosh_ref(), up).0;
+    type Case<'a> = (
+        &'a (dyn Fn(&Ball) -> Ball + Sync),
+        &'a dyn Fn(&Float) -> Float,
+        Float,
+        bool,
+    );
+    let cases: [Case; 2] = [
+        (&exp_half, &tube_exp, Float::with_val(PREC, 2) / 3u32, true),
+        (&cos, &tube_cos, Float::with_val(PREC, 1) / 2u32, false),
+    ];
+    for (h, tube, exact, tight) in &cases {
+        for k in [2usize, 4, 8, 16, 32, 64] {
+            let q = gauss_laguerre_bounded(*h, *tube, k, PREC, PREC - 24);
+            assert_eq!(q.claim, Claim::Bound);
+            honest(&q, exact, &format!("Gauss–Laguerre k = {k}"));
+            let actual = Float::with_val(PREC, &q.value - exact).abs();
+            if *tight && k <= 16 {
+                let limit = Float::with_val(PREC, &actual * 1e6f64);
+                assert!(q.error < limit, "k = {k}: {} for {actual}", q.error);
+            }
+        }
+    }
+}
+
+#[test]
+fn laguerre_rule_claims_nothing_without_a_tube_bound() {
+    // ∫₀^∞ e^(−x)|x − 1| dx = 2/e: |x − 1| is analytic on no tube about [0, ∞), so no bound
+    // applies and the rule does not claim convergence.
+    let h = |x: &Ball| {
+        let d = x.sub(&Ball::exact(Float::with_val(PREC, 1)));
+        d.mul(&d).sqrt()
+    };
+    let none = |_: &Float| Float::with_val(64, rug::float::Special::Infinity);
+    let q = gauss_laguerre_bounded(&h, &none, 64, PREC, PREC - 24);
+    assert!(!q.converged && q.error.is_infinite());
     let exact = Float::with_val(PREC, 2) / Float::with_val(PREC, 1u32).exp();
     honest(&q, &exact, "Gauss–Laguerre on |x − 1|");
 }

@@ -14,9 +14,9 @@ use crate::lobe::float::{ExactValue, exact_approx};
 use crate::lobe::{Exponent, Lobe, direct};
 use crate::numeric::precision::BITS_PER_DIGIT;
 use crate::numeric::quadrature::{
-    Claim, Ellipse, Estimate, PeakMap, Quadrature, Sampling, clear_node_caches, gauss_kronrod,
+    Claim, Ellipse, Estimate, Quadrature, Sampling, clear_node_caches, gauss_kronrod,
     gauss_legendre, gauss_legendre_bounded, gauss_legendre_poly_mp, hemisphere_monte_carlo,
-    peak_laguerre_mp, romberg_mp, simpson, tanh_sinh, tanh_sinh_f64,
+    peak_laguerre_bounded, romberg_mp, simpson, tanh_sinh, tanh_sinh_f64,
 };
 use crate::numeric::{Ball, Interval};
 
@@ -375,9 +375,10 @@ fn polynomial_degree(lobe: Lobe, n: i64) -> Option<usize> {
     }
 }
 
-/// J(n) by the Gauss–Laguerre peak map with k nodes, written as J(n) = ∫ᵤ₀¹ u^m·g(u) du: the
-/// lobe's peak exponent m, g, u₀ and a bound of |g| on [0, u₀]. Phong: u = t. Blinn–Phong:
-/// u = (1+t)/2, dt = 2 du, t = 2u − 1.
+/// J(n) by the Gauss–Laguerre peak map with k nodes and a proven bound
+/// ([`peak_laguerre_bounded`]), written as J(n) = ∫ᵤ₀¹ u^m·g(u) du with g a polynomial: the
+/// lobe's peak exponent m, g's coefficients and u₀. Phong: u = t, g = 1. Blinn–Phong:
+/// u = (1+t)/2, dt = 2 du, t = 2u − 1, so g = 4u − 2 (BRDF) or 2.
 pub fn peak_laguerre(lobe: Lobe, n: i64, k: usize, prec: u32, target: u32) -> Quadrature {
     let (m, lower) = match lobe {
         Lobe::Phong => (Float::with_val(prec, n), Float::with_val(prec, 0)),
@@ -387,21 +388,12 @@ pub fn peak_laguerre(lobe: Lobe, n: i64, k: usize, prec: u32, target: u32) -> Qu
             Float::with_val(prec, 1) / 2u32,
         ),
     };
-    let g = move |u: &Float| -> Float {
-        match lobe {
-            Lobe::Phong | Lobe::PhongBrdf => Float::with_val(prec, 1),
-            Lobe::BlinnPhongBrdf => Float::with_val(prec, u * 4u32) - 2u32,
-            Lobe::BlinnPhong => Float::with_val(prec, 2),
-        }
+    let g: Vec<Float> = match lobe {
+        Lobe::Phong | Lobe::PhongBrdf => vec![Float::with_val(prec, 1)],
+        Lobe::BlinnPhongBrdf => vec![Float::with_val(prec, -2), Float::with_val(prec, 4)],
+        Lobe::BlinnPhong => vec![Float::with_val(prec, 2)],
     };
-    let bound = Float::with_val(prec, 2);
-    let map = PeakMap {
-        m: &m,
-        g: &g,
-        lower: &lower,
-        g_bound: &bound,
-    };
-    peak_laguerre_mp(&map, k, prec, target)
+    peak_laguerre_bounded(&m, &g, &lower, k, prec, target)
 }
 
 /// The exact J(n) to `bits` bits.

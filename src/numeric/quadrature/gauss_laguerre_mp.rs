@@ -1,11 +1,13 @@
 //! Gauss–Laguerre at arbitrary precision, and the peak map that makes it the rule for sharp
 //! lobes: ∫₀^∞ e^(−σ)·h(σ) dσ ≈ Σ wᵢ h(σᵢ), nodes the roots of Lₖ (Halley's iteration at tripling
-//! precision, in parallel), wᵢ = 1/(σᵢ·Lₖ′(σᵢ)²); cached per (precision, order).
+//! precision, in parallel, then enclosed by the interval Newton test), wᵢ = 1/(σᵢ·Lₖ′(σᵢ)²);
+//! cached per (precision, order). The rule's error is bounded on a tube about [0, ∞) where h is
+//! analytic ([`gauss_laguerre_bounded`]), so every result is an enclosure.
 //!
 //! A lobe u^m on u ∈ [½, 1] (u = (1+t)/2, or u = t for Phong) peaks at u = 1 with width 1/m.
-//! The map u = e^(−σ/m) turns its integral into a Laplace integral whose remaining factor h
-//! varies on the scale m, so that the rule's error ≈ 2√(πk)·(4m²)^(−k) relative *falls* as n
-//! grows — the regime where every rule in the integral's own variable needs more nodes.
+//! The map u = e^(−σ/M), M = m + 1, turns its integral into a Laplace integral whose remaining
+//! factor h varies on the scale M, so that the rule's bound ≈ 2πk·(4M²)^(−k) *falls* as n grows
+//! — the regime where every rule in the integral's own variable needs more nodes.
 
 use rayon::prelude::*;
 use rug::Float;
@@ -13,7 +15,7 @@ use rug::Float;
 use super::node_cache::EnclosedNodes;
 use super::orthopoly::{Laguerre, disjoint, enclose_root, laguerre_nodes_f64, refine_root};
 use super::tanh_sinh::Quadrature;
-use crate::numeric::Ball;
+use crate::numeric::{Ball, Mag};
 
 /// Nodes and weights (σᵢ, wᵢ) for the weight e^(−σ) on [0, ∞).
 pub type LaguerreNodes = super::node_cache::Nodes;
@@ -104,92 +106,196 @@ fn enclose(k: usize, prec: u32) -> Vec<(Ball, Ball)> {
     }
 }
 
-fn apply(h: &dyn Fn(&Float) -> Float, nodes: &[(Float, Float)], prec: u32) -> [Float; 2] {
-    let mut s = Float::with_val(prec, 0);
-    let mut abs = Float::with_val(prec, 0);
-    for (x, w) in nodes {
-        let v = h(x) * w;
-        if v.is_sign_negative() {
-            abs -= &v;
-        } else {
-            abs += &v;
-        }
-        s += v;
-    }
-    [s, abs]
-}
-
-/// ∫₀^∞ e^(−σ)·h(σ) dσ with the k-point rule (4 ≤ k ≤ 400) at `prec` bits; the error claim
-/// from the orders k/4, k/2 and k as for Gauss–Legendre, floored by rounding; converged when it
-/// is below 2^(−target_bits)·|G|.
+/// ∫₀^∞ e^(−σ)·h(σ) dσ with the k-point Gauss–Laguerre rule and a proven bound. Let h be
+/// analytic on the tube T_ρ = {z : dist(z, [0, ∞)) ≤ ρ}, |h| ≤ M_ρ there. The rule's remainder is
+/// (k!)²/(2k)!·h^(2k)(ξ) for some ξ > 0 (the Hermite interpolant's error h^(2k)(ξ)·πₖ²/(2k)!,
+/// integrated against e^(−σ), with ∫₀^∞ e^(−σ)πₖ² = (k!)² for the monic πₖ = (−1)ᵏk!·Lₖ), and
+/// Cauchy's estimate on the disk of radius ρ about ξ, which lies in T_ρ, gives
+/// |h^(2k)(ξ)| ≤ (2k)!·M_ρ/ρ^(2k):
+///
+/// ```text
+/// |∫₀^∞ e^(−σ)h − G_k| ≤ (k!)²·M_ρ/ρ^(2k)
+/// ```
+///
+/// `tube_max(ρ)` returns M_ρ rounded up (+∞ where no bound is known). The ρ that makes the bound
+/// smallest is searched in floating point (the choice needs no rigour: the bound holds at every
+/// ρ), and the bound is evaluated there in interval arithmetic. The sum is taken in ball
+/// arithmetic at the enclosed nodes and weights ([`gauss_laguerre_nodes_enclosed`]), so the error
+/// is the truncation bound plus the sum's radius, and the claim is [`super::Claim::Bound`];
+/// converged when it is below 2^(−target_bits)·|G|. Evaluations: k.
 ///
 /// ```
-/// use brdfnorm::numeric::quadrature::gauss_laguerre_mp;
+/// use brdfnorm::numeric::Ball;
+/// use brdfnorm::numeric::quadrature::{Claim, gauss_laguerre_bounded};
 /// use rug::Float;
-/// // ∫₀^∞ e^(−σ)·e^(−σ/2) dσ = 2/3.
-/// let h = |s: &Float| Float::with_val(128, -Float::with_val(128, s / 2u32)).exp();
-/// let q = gauss_laguerre_mp(&h, 64, 128, 80);
-/// let exact = Float::with_val(128, 2) / 3u32;
-/// assert!(q.converged && Float::with_val(128, &q.value - &exact).abs() <= q.error);
+/// // ∫₀^∞ e^(−σ)·e^(−σ/2) dσ = 2/3; on the tube |e^(−z/2)| ≤ e^(ρ/2).
+/// let p = 128;
+/// let h = |s: &Ball| s.mul_pow2(-1).neg().exp();
+/// let up = rug::float::Round::Up;
+/// let tube = |rho: &Float| {
+///     let half = Float::with_val_round(64, rho / 2u32, up).0;
+///     Float::with_val_round(64, half.exp_ref(), up).0
+/// };
+/// let q = gauss_laguerre_bounded(&h, &tube, 64, p, 100);
+/// let exact = Float::with_val(p, 2) / 3u32;
+/// assert_eq!(q.claim, Claim::Bound);
+/// assert!(q.converged && Float::with_val(p, &q.value - &exact).abs() <= q.error);
 /// ```
-pub fn gauss_laguerre_mp(
-    h: &dyn Fn(&Float) -> Float,
+pub fn gauss_laguerre_bounded(
+    h: &(dyn Fn(&Ball) -> Ball + Sync),
+    tube_max: &dyn Fn(&Float) -> Float,
     k: usize,
     prec: u32,
     target_bits: u32,
 ) -> Quadrature {
-    let k = k.clamp(4, 400);
-    let full = apply(h, &gauss_laguerre_nodes_mp(k, prec), prec);
-    let [half, _] = apply(h, &gauss_laguerre_nodes_mp(k.div_ceil(2), prec), prec);
-    let [quarter, _] = apply(h, &gauss_laguerre_nodes_mp(k.div_ceil(4), prec), prec);
-    super::orthopoly::three_orders(k, full, &half, &quarter, target_bits)
+    let k = k.clamp(1, 400);
+    let nodes = gauss_laguerre_nodes_enclosed(k, prec);
+    let terms: Vec<Ball> = nodes.par_iter().map(|(x, w)| h(x).mul(w)).collect();
+    let sum = terms
+        .iter()
+        .fold(Ball::exact(Float::with_val(prec, 0)), |s, t| s.add(t));
+    let truncation = laguerre_truncation(tube_max, k);
+    super::gauss_legendre_mp::bounded(&sum, &truncation, k as u64, target_bits)
 }
 
-/// ∫₀¹ u^m·g(u) du for m ≥ 0 by the peak map u = e^(−σ/M), M = m + 1:
-/// = (1/M)∫₀^∞ e^(−σ)·g(e^(−σ/M)) dσ, with Gauss–Laguerre on k nodes. g must be analytic near
-/// [0, 1]; the rule then converges at the rate (4M²)^(−k) times g's own variation. To
-/// integrate over [u₀, 1] only, the caller passes `lower` = u₀: the part ∫₀^u₀ is then *not*
-/// subtracted but bounded, by u₀^(m+1)/(m+1)·`g_bound`, and added to the error (the rule is not
-/// converged when that bound exceeds the target) — for a lobe, the part of ∫₀¹ outside the
-/// hemisphere.
-pub struct PeakMap<'a> {
-    /// The peak's exponent m (the lobe's power of u, plus the Jacobian's).
-    pub m: &'a Float,
-    /// g(u), analytic on [0, 1].
-    pub g: &'a dyn Fn(&Float) -> Float,
-    /// u₀: the integral wanted is over [u₀, 1].
-    pub lower: &'a Float,
-    /// A bound on |g| on [0, u₀].
-    pub g_bound: &'a Float,
+/// (k!)²·M_ρ/ρ^(2k) at the ρ that makes it least, rounded up: ln ρ searched by golden section on
+/// [−2, 60] (the logarithm of the bound, ln M_ρ − 2k·ln ρ plus a constant, is convex in ln ρ when
+/// ln M_ρ is, as for every tube bound built from exponentials; some twenty evaluations), then the
+/// bound evaluated in interval arithmetic at that ρ.
+fn laguerre_truncation(tube_max: &dyn Fn(&Float) -> Float, k: usize) -> Float {
+    use crate::numeric::Interval;
+    let q = 64;
+    let rho_at = |t: f64| Float::with_val(q, t).exp();
+    // Only to choose ρ: ln M_ρ − 2k·ln ρ in floating point (+∞ where M_ρ is).
+    let objective = |t: f64| {
+        let m = tube_max(&rho_at(t));
+        if m.is_finite() && m > 0 {
+            Float::with_val(q, m.ln_ref()).to_f64() - 2.0 * k as f64 * t
+        } else {
+            f64::INFINITY
+        }
+    };
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut a, mut b) = (-2.0f64, 60.0f64);
+    let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
+    let (mut fc, mut fd) = (objective(c), objective(d));
+    while b - a > 1e-2 {
+        if fc <= fd {
+            (b, d, fd) = (d, c, fc);
+            c = b - g * (b - a);
+            fc = objective(c);
+        } else {
+            (a, c, fc) = (c, d, fd);
+            d = a + g * (b - a);
+            fd = objective(d);
+        }
+    }
+    let rho = rho_at((a + b) / 2.0);
+    let m = tube_max(&rho);
+    if !m.is_finite() || rho <= 0 {
+        return Float::with_val(q, rug::float::Special::Infinity);
+    }
+    let fact = Interval::integer(&rug::Integer::from(rug::Integer::factorial(k as u32)), q);
+    let rho_pow = Interval::point(rho).powu(2 * k as u32);
+    let bound = fact.mul(&fact).mul(&Interval::point(m)).div(&rho_pow);
+    bound.hi().clone()
 }
 
-/// ∫ᵤ₀¹ u^m·g(u) du by the peak map, see [`PeakMap`]: the Gauss–Laguerre value of ∫₀¹, whose
-/// error claim includes the bound g_bound·u₀^M/M on the part below u₀.
+/// ∫ᵤ₀¹ u^m·g(u) du for a polynomial g(u) = Σ aᵢuⁱ and m > −1, by the peak map u = e^(−σ/M),
+/// M = m + 1, and [`gauss_laguerre_bounded`]: ∫₀¹ u^m g du = (1/M)∫₀^∞ e^(−σ)·g(e^(−σ/M)) dσ, whose
+/// integrand is entire, and on the tube T_ρ |e^(−z/M)| ≤ e^(ρ/M), so |g| ≤ Σ|aᵢ|·e^(iρ/M) there.
+/// The part below u₀ (for a lobe, the part of ∫₀¹ outside the hemisphere) is not subtracted but
+/// bounded, |∫₀^u₀ u^m g| ≤ u₀^M/M·Σ|aᵢ|u₀ⁱ, and added to the error — so the claim is a bound on
+/// the distance to ∫ᵤ₀¹, converged only when that part is below the target too. The rule's error
+/// falls like (2M)^(−2k)·(k!)²·e^(2k)/k^(2k) ≈ 2πk·(4M²)^(−k) for g of degree ≪ M: sharper lobes
+/// need *fewer* nodes. m ≤ −1 gives an infinite error.
 ///
 /// ```
-/// use brdfnorm::numeric::quadrature::{PeakMap, peak_laguerre_mp};
+/// use brdfnorm::numeric::quadrature::{Claim, peak_laguerre_bounded};
 /// use rug::Float;
 /// let p = 128;
-/// let (m, lower, one) = (Float::with_val(p, 500), Float::with_val(p, 0.5), Float::with_val(p, 1));
-/// let g = |u: &Float| Float::with_val(p, u * 2u32) - 1u32;
-/// let q = peak_laguerre_mp(&PeakMap { m: &m, g: &g, lower: &lower, g_bound: &one }, 32, p, 100);
-/// // ∫_{1/2}^{1} u^500(2u − 1) du = E(1000)/(4π) of blinn-phong-brdf ≈ 2000/(1002·1004).
-/// let exact = Float::with_val(p, 2000) / (1002u32 * 1004u32);
-/// assert!(q.converged && Float::with_val(p, &q.value - &exact).abs() <= q.error);
+/// // ∫_{1/2}^{1} u^500(4u − 2) du = E(1000)/(2π) of blinn-phong-brdf = 4000/(1002·1004)·(1 − …),
+/// // the part below 1/2 some 2^(−501) of it.
+/// let (m, lower) = (Float::with_val(p, 500), Float::with_val(p, 0.5));
+/// let g = [Float::with_val(p, -2), Float::with_val(p, 4)];
+/// let q = peak_laguerre_bounded(&m, &g, &lower, 32, p, 100);
+/// let exact = Float::with_val(p, 4000) / (1002u32 * 1004u32);
+/// assert!(q.converged && q.claim == Claim::Bound);
+/// assert!(Float::with_val(p, &q.value - &exact).abs() <= q.error);
 /// ```
-pub fn peak_laguerre_mp(map: &PeakMap<'_>, k: usize, prec: u32, target_bits: u32) -> Quadrature {
-    let m = Float::with_val(prec, map.m + 1u32);
-    let h = |s: &Float| -> Float {
-        let u = Float::with_val(prec, -Float::with_val(prec, s / &m)).exp();
-        (map.g)(&u)
+pub fn peak_laguerre_bounded(
+    m: &Float,
+    coeffs: &[Float],
+    lower: &Float,
+    k: usize,
+    prec: u32,
+    target_bits: u32,
+) -> Quadrature {
+    use crate::numeric::Interval;
+    let q = 64;
+    let one = Ball::exact(Float::with_val(prec, 1));
+    let big_m = Ball::exact(m.clone()).add(&one).with_prec(prec);
+    let (m_lo, _) = big_m.ends(q);
+    if m_lo <= 0 {
+        return Quadrature {
+            value: Float::with_val(prec, 0),
+            error: Float::with_val(prec, rug::float::Special::Infinity),
+            evaluations: 0,
+            converged: false,
+            claim: super::Claim::Bound,
+        };
+    }
+    let a: Vec<Ball> = coeffs.iter().map(|c| Ball::exact(c.clone())).collect();
+    let g = |u: &Ball| {
+        a.iter()
+            .rev()
+            .fold(Ball::exact(Float::with_val(prec, 0)), |acc, c| {
+                acc.mul(u).add(c)
+            })
     };
-    let mut q = gauss_laguerre_mp(&h, k, prec, target_bits);
-    q.value /= &m;
-    q.error /= &m;
-    // ∫₀^u₀ u^m |g| ≤ g_bound·u₀^M/M.
-    let tail = Float::with_val(prec, Float::with_val(prec, map.lower.ln_ref()) * &m).exp() / &m
-        * map.g_bound;
-    q.error += tail;
-    q.converged = q.converged && q.error <= Float::with_val(prec, q.value.abs_ref()) >> target_bits;
-    q
+    let h = |s: &Ball| g(&s.div(&big_m).neg().exp());
+    // Σ|aᵢ|·yⁱ for y ≥ 0, rounded up; Horner from the top coefficient, so that a constant g
+    // never multiplies y (which overflows to ∞ for the widest tubes).
+    let up = rug::float::Round::Up;
+    let abs = |c: &Float| Interval::point(Float::with_val_round(q, c.abs_ref(), up).0);
+    let abs_sum = |y: &Interval| match coeffs.split_last() {
+        None => Interval::point(Float::with_val(q, 0)),
+        Some((top, rest)) => rest
+            .iter()
+            .rev()
+            .fold(abs(top), |acc, c| acc.mul(y).add(&abs(c))),
+    };
+    let m_lo_i = Interval::point(m_lo.clone());
+    let tube = |rho: &Float| {
+        abs_sum(&Interval::point(rho.clone()).div(&m_lo_i).exp())
+            .hi()
+            .clone()
+    };
+    let rule = gauss_laguerre_bounded(&h, &tube, k, prec, target_bits);
+    let scaled = Ball::new(rule.value, Mag::from_float(&rule.error)).div(&big_m);
+    // ∫₀^u₀ u^m|g| ≤ u₀^M/M·Σ|aᵢ|u₀ⁱ (0 for u₀ = 0).
+    let below = if lower.is_zero() {
+        Float::with_val(q, 0)
+    } else {
+        let u0 = Interval::point(Float::with_val_round(q, lower, up).0);
+        let pow = u0.ln().mul(&m_lo_i).exp();
+        pow.div(&m_lo_i).mul(&abs_sum(&u0)).hi().clone()
+    };
+    let error = Float::with_val_round(
+        prec,
+        &scaled.rad().to_float() + &below,
+        rug::float::Round::Up,
+    )
+    .0;
+    let value = scaled.mid();
+    let converged = value.is_finite()
+        && error.is_finite()
+        && error <= Float::with_val(prec, value.abs_ref()) >> target_bits;
+    Quadrature {
+        value,
+        error,
+        evaluations: rule.evaluations,
+        converged,
+        claim: super::Claim::Bound,
+    }
 }

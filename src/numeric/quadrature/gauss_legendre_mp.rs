@@ -229,7 +229,12 @@ fn apply_ball(
 
 /// The value and error bound of a ball, as a bounded rule reports them: the midpoint, and the
 /// radius plus `truncation` rounded up.
-fn bounded(sum: &Ball, truncation: &Float, evaluations: u64, target_bits: u32) -> Quadrature {
+pub(super) fn bounded(
+    sum: &Ball,
+    truncation: &Float,
+    evaluations: u64,
+    target_bits: u32,
+) -> Quadrature {
     let prec = sum.prec();
     let error = Float::with_val_round(
         prec,

@@ -16,8 +16,8 @@ pub use f64_rules::{
     Estimate, gauss_kronrod, gauss_legendre, gauss_legendre_nodes, simpson, tanh_sinh_f64,
 };
 pub use gauss_laguerre_mp::{
-    PeakMap, gauss_laguerre_mp, gauss_laguerre_nodes_enclosed, gauss_laguerre_nodes_mp,
-    peak_laguerre_mp,
+    gauss_laguerre_bounded, gauss_laguerre_nodes_enclosed, gauss_laguerre_nodes_mp,
+    peak_laguerre_bounded,
 };
 pub use gauss_legendre_mp::{
     Ellipse, enclose_legendre_root, gauss_legendre_adaptive, gauss_legendre_bounded,
