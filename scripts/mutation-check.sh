@@ -210,7 +210,7 @@ MUTANTS=(
     '                Some((k, true)) => u.pow_u(k),'
     'albedo'
   'src/albedo/mod.rs'
-    '                Ok(enclose(a, &Float::with_val(64, &ea + &spread), p))'
+    '                Ok(enclose(a, &claim, p))'
     '                Ok(enclose(a, &ea, p))'
     'albedo'
   'src/albedo/mod.rs'

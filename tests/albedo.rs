@@ -550,9 +550,9 @@ fn angle_ball(m: f64, r: f64) -> Ball {
 
 /// The angle's rounding (docs/math.md, "The angle's rounding"): the bound r·sup|E′| holds between
 /// the ends of the ball and its midpoint, E taken at each exact float by the default route. At
-/// n = 0 the bound's constant is met: `phong` E = 2(π − α) has |E′| = 2 exactly, and
-/// `phong-brdf` E = π(1 + cos α)/2 has |E′| = (π/2)·sin α, so a constant a quarter of the stated
-/// one (or smaller) fails here.
+/// n = 0 the bound's constant is nearly met: `phong` E = 2(π − α) has |E′| = 2, so a constant a
+/// quarter of 2π fails here, and `phong-brdf` E = π(1 + cos α)/2 has |E′| = (π/2)·sin α, so an
+/// eighth of 2π fails near grazing light.
 #[test]
 fn the_angle_bound_covers_e_across_the_ball() {
     let cases = [

@@ -318,6 +318,23 @@ fn laguerre_rule_claims_nothing_without_a_tube_bound() {
     assert!(!q.converged && q.error.is_infinite());
     let exact = Float::with_val(PREC, 2) / Float::with_val(PREC, 1u32).exp();
     honest(&q, &exact, "Gauss–Laguerre on |x − 1|");
+    // A "bound" that is negative or NaN bounds nothing either, and the peak map refuses an
+    // exponent m ≤ −1 (no map) and a cut u₀ outside [0, 1] (its bound on the part below is for
+    // u₀ ≤ 1): each claims an infinite error, never a small one.
+    let smooth = |x: &Ball| x.mul_pow2(-1).neg().exp();
+    for bad in [-1.0f64, f64::NAN] {
+        let q = gauss_laguerre_bounded(&smooth, &|_| Float::with_val(64, bad), 16, PREC, 100);
+        assert!(!q.converged && q.error.is_infinite(), "M = {bad}");
+    }
+    let one = [Float::with_val(PREC, 1)];
+    for (m, lower) in [(-1.0, 0.0), (-3.0, 0.5), (4.0, 1.5), (4.0, -0.5)] {
+        let (m, lower) = (Float::with_val(PREC, m), Float::with_val(PREC, lower));
+        let q = peak_laguerre_bounded(&m, &one, &lower, 16, PREC, 100);
+        assert!(
+            !q.converged && q.error.is_infinite(),
+            "m = {m}, u₀ = {lower}"
+        );
+    }
 }
 
 #[test]

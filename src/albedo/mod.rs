@@ -156,7 +156,8 @@ pub fn single(lobe: Lobe, n: &Float, alpha: &Ball) -> Result<Interval> {
             None => {
                 let (a, ea) = phong::mallett_yuksel(lobe, n, alpha.mid_ref())?;
                 let spread = angle_spread(lobe, n, alpha);
-                Ok(enclose(a, &Float::with_val(64, &ea + &spread), p))
+                let claim = Float::with_val_round(64, &ea + &spread, rug::float::Round::Up).0;
+                Ok(enclose(a, &claim, p))
             }
         },
         _ => {
@@ -198,13 +199,18 @@ pub fn angle_spread(lobe: Lobe, n: &Float, alpha: &Ball) -> Float {
     }
     let inf = Float::with_val(q, rug::float::Special::Infinity);
     let nb = Ball::exact(n.clone()).with_prec(q);
-    let n1 = nb.add(&Ball::exact(Float::with_val(q, 1)));
+    // n + 1 at n's own precision before it is shortened: n may sit within 2⁻⁶⁴ of −1.
+    let n1 = Ball::exact(n.clone())
+        .add(&Ball::exact(Float::with_val(n.prec(), 1)))
+        .with_prec(q);
     let two_pi = Ball::pi(q).mul_pow2(1);
     let bound = match lobe {
         Lobe::Phong if *n >= 0 => two_pi,
         Lobe::Phong if *n > -1 => {
-            let lo = alpha.ends(q).0;
-            if lo <= 0 {
+            // sinⁿ is largest where sin is least: at the lower end while the ball stays in
+            // (0, π/2], where sin increases.
+            let (lo, hi) = alpha.ends(q);
+            if lo <= 0 || hi > Ball::pi(q).mul_pow2(-1).ends(q).0 {
                 return inf;
             }
             Ball::pi(q).mul(&Ball::exact(lo).sin().pow(&nb)).div(&n1)
@@ -226,9 +232,22 @@ pub fn angle_spread(lobe: Lobe, n: &Float, alpha: &Ball) -> Float {
 pub fn both(lobe: Lobe, n: &Float, alpha: &Ball) -> Result<Interval> {
     let prec = n.prec();
     let a = single(lobe, n, alpha)?;
+    if !a.is_bounded() {
+        return Ok(a);
+    }
     let (b, eb) = secondary(lobe, n, alpha.mid_ref())?;
     let m = a.mid();
-    let diff = Float::with_val(prec, &m - &b).abs() + eb + a.radius();
+    // |a − b| + b's claim + a's radius, each step rounded up.
+    let up = |x: Float| Float::with_val_round(64, x, rug::float::Round::Up).0;
+    let gap = Float::with_val_round(64, &m - &b, rug::float::Round::Up)
+        .0
+        .abs()
+        .max(
+            &Float::with_val_round(64, &m - &b, rug::float::Round::Down)
+                .0
+                .abs(),
+        );
+    let diff = up(up(gap + eb.abs()) + a.radius());
     Ok(enclose(m, &diff, prec))
 }
 
@@ -266,8 +285,8 @@ pub struct Row {
 const ZIV_SLACK_BITS: u32 = 24 + (crate::numeric::precision::GUARD_DIGITS * 10 / 3) as u32 - 20;
 
 /// Extra bits of α's ball over the working precision: sin α and cos α then round once, and the
-/// ball's radius (which enters E at most 2π times over, [`angle_spread`]) stays some 60 bits
-/// below the working precision's last bit.
+/// ball's radius (which enters E times the bound of [`angle_spread`]: 2π, or 2π/(n + 1), or
+/// π·sinⁿα/(n + 1)) stays well below the working precision's last bit.
 const ALPHA_GUARD: u32 = 64;
 
 /// E(α), E(α)/E(0) to `digits` correctly rounded digits for each angle, by `route`. The Ziv loop

@@ -335,11 +335,12 @@ fn gain_angle(n: &Rational) -> (Float, u32) {
 
 /// Whether E, enclosed by both computations every 5° from 0° to 85°, never rises at n.
 fn non_increasing(lobe: Lobe, n: &Rational) -> Result<bool> {
-    let nf = Float::with_val(PREC, n);
     let mut before: Option<Interval> = None;
     for deg in (0..=85u32).step_by(5) {
-        let e = both(lobe, &nf, &radians_ball(f64::from(deg), PREC))?;
-        if before.as_ref().is_some_and(|b| e.hi() > b.lo()) {
+        let alpha = radians_ball(f64::from(deg), PREC);
+        let e = at_exponent(n, PREC, |nf| both(lobe, nf, &alpha))?;
+        // An unbounded enclosure decides nothing (its comparisons would be with NaN).
+        if !e.is_bounded() || before.as_ref().is_some_and(|b| e.hi() > b.lo()) {
             return Ok(false);
         }
         before = Some(e);
@@ -410,7 +411,7 @@ pub fn findings(
             (_, Route::Divergence) => Evidence::Infinite,
             // Where Theorems 5 and 6 refute, the interval route's search from 30° finds a
             // point where E(α) > E(0), enclosed (not at n = −1, where its weights divide by
-            // n + 1: there, and where proved, the two quadratures' estimate).
+            // n + 1: there, and where proved, the ratio at 30° enclosed by both routes).
             (Status::Refuted, Route::SingleCrossing | Route::Dominance) => {
                 let o = super::branch_and_bound::prove(lobe, &mid, &mid, &30.into(), &|_| ());
                 match o.witness {

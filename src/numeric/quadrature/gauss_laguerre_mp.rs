@@ -117,9 +117,10 @@ fn enclose(k: usize, prec: u32) -> Vec<(Ball, Ball)> {
 /// |∫₀^∞ e^(−σ)h − G_k| ≤ (k!)²·M_ρ/ρ^(2k)
 /// ```
 ///
-/// `tube_max(ρ)` returns M_ρ rounded up (+∞ where no bound is known). The ρ that makes the bound
-/// smallest is searched in floating point (the choice needs no rigour: the bound holds at every
-/// ρ), and the bound is evaluated there in interval arithmetic. The sum is taken in ball
+/// `tube_max(ρ)` returns M_ρ rounded up (+∞ where no bound is known; a negative or NaN value
+/// counts as none). The ρ that makes the bound smallest is searched in floating point (the
+/// choice needs no rigour: the bound holds at every ρ), and the bound is evaluated there in
+/// interval arithmetic. The sum is taken in ball
 /// arithmetic at the enclosed nodes and weights ([`gauss_laguerre_nodes_enclosed`]), so the error
 /// is the truncation bound plus the sum's radius, and the claim is [`super::Claim::Bound`];
 /// converged when it is below 2^(−target_bits)·|G|. Evaluations: k.
@@ -192,7 +193,8 @@ fn laguerre_truncation(tube_max: &dyn Fn(&Float) -> Float, k: usize) -> Float {
     }
     let rho = rho_at((a + b) / 2.0);
     let m = tube_max(&rho);
-    if !m.is_finite() || rho <= 0 {
+    // A bound on |h| is finite and not negative; anything else bounds nothing.
+    if !m.is_finite() || m < 0 || rho <= 0 {
         return Float::with_val(q, rug::float::Special::Infinity);
     }
     let fact = Interval::integer(&rug::Integer::from(rug::Integer::factorial(k as u32)), q);
@@ -208,7 +210,7 @@ fn laguerre_truncation(tube_max: &dyn Fn(&Float) -> Float, k: usize) -> Float {
 /// bounded, |∫₀^u₀ u^m g| ≤ u₀^M/M·Σ|aᵢ|u₀ⁱ, and added to the error — so the claim is a bound on
 /// the distance to ∫ᵤ₀¹, converged only when that part is below the target too. The rule's error
 /// falls like (2M)^(−2k)·(k!)²·e^(2k)/k^(2k) ≈ 2πk·(4M²)^(−k) for g of degree ≪ M: sharper lobes
-/// need *fewer* nodes. m ≤ −1 gives an infinite error.
+/// need *fewer* nodes. m ≤ −1, or u₀ outside [0, 1], gives an infinite error.
 ///
 /// ```
 /// use brdfnorm::numeric::quadrature::{Claim, peak_laguerre_bounded};
@@ -236,7 +238,8 @@ pub fn peak_laguerre_bounded(
     let one = Ball::exact(Float::with_val(prec, 1));
     let big_m = Ball::exact(m.clone()).add(&one).with_prec(prec);
     let (m_lo, _) = big_m.ends(q);
-    if m_lo <= 0 {
+    // The map needs M > 0, and the part below u₀ is bounded as stated for 0 ≤ u₀ ≤ 1.
+    if m_lo <= 0 || *lower < 0 || *lower > 1 {
         return Quadrature {
             value: Float::with_val(prec, 0),
             error: Float::with_val(prec, rug::float::Special::Infinity),

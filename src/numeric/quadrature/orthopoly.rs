@@ -282,8 +282,8 @@ pub(super) fn disjoint(xs: &[&Ball], decreasing: bool) -> bool {
 
 /// The error claim for a Gauss rule G(k) from d₀ = |G(k/2) − G(k/4)| and d₁ = |G(k) − G(k/2)|.
 ///
-/// On an integrand analytic in an ellipse about the interval (or, for Laguerre, of exponential
-/// type below 1/2) the error falls at least like e(k) = C·ρ^(−k), so d₀ ≈ e(k/4), d₁ ≈ e(k/2) and
+/// On an integrand analytic in an ellipse about the interval the error falls at least like
+/// e(k) = C·ρ^(−k), so d₀ ≈ e(k/4), d₁ ≈ e(k/2) and
 /// e(k) ≈ d₁³/d₀² — and less for the super-geometric convergence of entire integrands. The
 /// extrapolation is claimed only on clear evidence of the asymptotic regime (d₁ ≤ 2⁻⁸·d₀);
 /// otherwise the claim is d₁, which bounds the error of G(k/2) and so, conservatively, of G(k).
