@@ -400,9 +400,10 @@ fn bench_pages(json: &str) -> Result<Vec<Page>> {
         s,
         "## Which error claims can be trusted\n\n![claimed against actual]({name})\n\n\
          Every converged run sits on or right of the zero line: no rule claimed more digits than it \
-         delivered. A row marked *bound* is a proof — the exact-degree rule, and Gauss–Legendre's \
+         delivered. A row marked *bound* is a proof — the exact-degree rule, Gauss–Legendre's \
          Bernstein-ellipse bound on the lobes' t-integrands, which are analytic in an ellipse \
-         about [0, 1]; a row marked *estimate* extrapolates from the rule's own convergence and \
+         about [0, 1], and Gauss–Laguerre's bound on a tube about [0, ∞) after the peak map; a \
+         row marked *estimate* extrapolates from the rule's own convergence and \
          is honest here, on these integrands, without being a proof.\n\n\
          Reading the charts: the exact route and the closed form give every digit in tens of \
          microseconds; exact-degree Gauss–Legendre is the quadrature for polynomial integrands, \
