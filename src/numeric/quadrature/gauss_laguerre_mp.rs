@@ -284,21 +284,5 @@ pub fn peak_laguerre_bounded(
         let pow = u0.ln().mul(&m_lo_i).exp();
         pow.div(&m_lo_i).mul(&abs_sum(&u0)).hi().clone()
     };
-    let error = Float::with_val_round(
-        prec,
-        &scaled.rad().to_float() + &below,
-        rug::float::Round::Up,
-    )
-    .0;
-    let value = scaled.mid();
-    let converged = value.is_finite()
-        && error.is_finite()
-        && error <= Float::with_val(prec, value.abs_ref()) >> target_bits;
-    Quadrature {
-        value,
-        error,
-        evaluations: rule.evaluations,
-        converged,
-        claim: super::Claim::Bound,
-    }
+    super::gauss_legendre_mp::bounded(&scaled, &below, rule.evaluations, target_bits)
 }
