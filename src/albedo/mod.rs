@@ -237,17 +237,14 @@ pub fn both(lobe: Lobe, n: &Float, alpha: &Ball) -> Result<Interval> {
     }
     let (b, eb) = secondary(lobe, n, alpha.mid_ref())?;
     let m = a.mid();
-    // |a − b| + b's claim + a's radius, each step rounded up.
-    let up = |x: Float| Float::with_val_round(64, x, rug::float::Round::Up).0;
-    let gap = Float::with_val_round(64, &m - &b, rug::float::Round::Up)
-        .0
-        .abs()
-        .max(
-            &Float::with_val_round(64, &m - &b, rug::float::Round::Down)
-                .0
-                .abs(),
-        );
-    let diff = up(up(gap + eb.abs()) + a.radius());
+    // |a − b| + b's claim + a's radius, each step rounded up (|a − b| from both roundings of
+    // the difference, whichever is larger in magnitude).
+    let (up, down) = (rug::float::Round::Up, rug::float::Round::Down);
+    let gap = Float::with_val_round(64, &m - &b, up).0.abs();
+    let gap = gap.max(&Float::with_val_round(64, &m - &b, down).0.abs());
+    let claim_b = Float::with_val(eb.prec(), eb.abs_ref());
+    let with_claim = Float::with_val_round(64, &gap + &claim_b, up).0;
+    let diff = Float::with_val_round(64, &with_claim + &a.radius(), up).0;
     Ok(enclose(m, &diff, prec))
 }
 
