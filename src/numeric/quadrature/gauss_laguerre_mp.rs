@@ -120,10 +120,10 @@ fn enclose(k: usize, prec: u32) -> Vec<(Ball, Ball)> {
 /// `tube_max(ρ)` returns M_ρ rounded up (+∞ where no bound is known; a negative or NaN value
 /// counts as none). The ρ that makes the bound smallest is searched in floating point (the
 /// choice needs no rigour: the bound holds at every ρ), and the bound is evaluated there in
-/// interval arithmetic. The sum is taken in ball
-/// arithmetic at the enclosed nodes and weights ([`gauss_laguerre_nodes_enclosed`]), so the error
-/// is the truncation bound plus the sum's radius, and the claim is [`super::Claim::Bound`];
-/// converged when it is below 2^(−target_bits)·|G|. Evaluations: k.
+/// interval arithmetic. The sum is taken in ball arithmetic at the enclosed nodes and weights
+/// ([`gauss_laguerre_nodes_enclosed`]), so the error is the truncation bound plus the sum's
+/// radius, and the claim is [`super::Claim::Bound`]; converged when it is below
+/// 2^(−target_bits)·|G|. Evaluations: k.
 ///
 /// ```
 /// use brdfnorm::numeric::Ball;
@@ -150,11 +150,7 @@ pub fn gauss_laguerre_bounded(
     target_bits: u32,
 ) -> Quadrature {
     let k = k.clamp(1, 400);
-    let nodes = gauss_laguerre_nodes_enclosed(k, prec);
-    let terms: Vec<Ball> = nodes.par_iter().map(|(x, w)| h(x).mul(w)).collect();
-    let sum = terms
-        .iter()
-        .fold(Ball::exact(Float::with_val(prec, 0)), |s, t| s.add(t));
+    let sum = super::gauss_legendre_mp::node_sum(h, &gauss_laguerre_nodes_enclosed(k, prec), prec);
     let truncation = laguerre_truncation(tube_max, k);
     super::gauss_legendre_mp::bounded(&sum, &truncation, k as u64, target_bits)
 }

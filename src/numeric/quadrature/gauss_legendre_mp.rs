@@ -217,14 +217,20 @@ fn apply_ball(
     let (a, b) = (Ball::exact(a.clone()), Ball::exact(b.clone()));
     let c = a.add(&b).mul_pow2(-1);
     let r = b.sub(&a).mul_pow2(-1);
-    let terms: Vec<Ball> = nodes
-        .par_iter()
-        .map(|(x, w)| f(&r.mul(x).add(&c)).mul(w))
-        .collect();
-    let sum = terms
+    node_sum(&|x: &Ball| f(&r.mul(x).add(&c)), nodes, prec).mul(&r)
+}
+
+/// A ball containing Σ wᵢ f(xᵢ) for the exact nodes and weights of any Gauss rule, from their
+/// enclosures (the terms in parallel, summed in order).
+pub(super) fn node_sum(
+    f: &(dyn Fn(&Ball) -> Ball + Sync),
+    nodes: &[(Ball, Ball)],
+    prec: u32,
+) -> Ball {
+    let terms: Vec<Ball> = nodes.par_iter().map(|(x, w)| f(x).mul(w)).collect();
+    terms
         .iter()
-        .fold(Ball::exact(Float::with_val(prec, 0)), |s, t| s.add(t));
-    sum.mul(&r)
+        .fold(Ball::exact(Float::with_val(prec, 0)), |s, t| s.add(t))
 }
 
 /// The value and error bound of a ball, as a bounded rule reports them: the midpoint, and the
