@@ -63,16 +63,25 @@ proptest! {
         prop_assert_eq!(ma < mb, x < y, "order");
     }
 
-    /// from_float bounds |x| above and from_float_lower below; expm1 and sqrt_lower keep their
-    /// directions against MPFR at 256 bits.
+    /// from_float bounds |x| above and from_float_lower below, each within 2⁻²⁹ of |x| (and
+    /// equal to it when |x| fits in 30 bits), at precisions of one limb to several; expm1 and
+    /// sqrt_lower keep their directions against MPFR at 256 bits.
     #[test]
     fn mag_conversions_and_functions_bound_the_value(
         num in -1_000_000_000i64..1_000_000_000, den in 1i64..1_000_000_000, e in -200i32..200,
+        prec in 2u32..400,
     ) {
-        let x = Float::with_val(200, Rational::from((num, den))) << e;
+        let x = Float::with_val(prec, Rational::from((num, den))) << e;
         let ax = q(&x).abs();
-        prop_assert!(mag_q(Mag::from_float(&x)) >= ax);
-        prop_assert!(mag_q(Mag::from_float_lower(&x)) <= ax);
+        let (up, down) = (mag_q(Mag::from_float(&x)), mag_q(Mag::from_float_lower(&x)));
+        prop_assert!(up >= ax && down <= ax);
+        let tight = Rational::from((1, 1u64 << 29));
+        let (most, least) = (&ax * (Rational::from(1) + &tight), &ax * (Rational::from(1) - &tight));
+        prop_assert!(up <= most, "from_float loose");
+        prop_assert!(down >= least, "from_float_lower loose");
+        if prec <= 30 {
+            prop_assert!(up == ax && down == ax, "a 30-bit |x| is held exactly");
+        }
         let m = Mag::from_float(&x);
         if m.bit_length().is_some_and(|b| b < 20) {
             let exact = Float::with_val_round(256, m.to_float().exp_m1_ref(), Round::Down).0;
@@ -124,6 +133,7 @@ directed!(expm1_ends, exp_m1_ref);
 directed!(ln_ends, ln_ref);
 directed!(sin_ends, sin_ref);
 directed!(cos_ends, cos_ref);
+directed!(atan_ends, atan_ref);
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(4_000))]
@@ -174,7 +184,7 @@ proptest! {
         }
     }
 
-    /// √, exp, 2ˣ, expm1 and ln: the result holds f at points of the input ball, f enclosed at
+    /// atan, √, exp, 2ˣ, expm1 and ln: the result holds f at points of the input ball, f enclosed at
     /// four times the precision plus 64 bits.
     #[test]
     fn functions_hold_every_value_of_the_input(
@@ -187,6 +197,7 @@ proptest! {
             let (lo, hi) = ends_at(wide, &point, f);
             assert!(holds(&got, &lo) && holds(&got, &hi), "{name} of {b:?} at {point}: {got:?}");
         };
+        check("atan", b.atan(), atan_ends);
         if point > 0 {
             check("sqrt", b.sqrt(), sqrt_ends);
             check("ln", b.ln(), ln_ends);

@@ -137,25 +137,35 @@ impl Mag {
     }
 
     fn of_float(x: &Float, up: bool) -> Mag {
-        if x.is_zero() {
-            return Mag::ZERO;
-        }
-        if !x.is_finite() {
-            return if up {
+        // A normal float's significand, read in place: its top 30 bits, and whether any bit
+        // below them is set. (Converting through an f64 cost a call into MPFR per radius, a
+        // sixth of the instructions of the albedo band's ball arithmetic.)
+        let (Some(sig), Some(e)) = (x.get_significand(), x.get_exp()) else {
+            return if x.is_zero() {
+                Mag::ZERO
+            } else if up {
                 Mag::INFINITY
             } else {
                 Mag::pow2(EXP_LIMIT)
             };
-        }
-        // Away from zero for an upper bound of |x|, toward zero for a lower one.
-        let round = match (x.is_sign_negative(), up) {
-            (false, true) | (true, false) => Round::Up,
-            _ => Round::Down,
         };
-        let (d, e) = x.to_f64_exp_round(round);
-        // d = ±0.1xxx…₂ with 53 bits: exactly an integer over 2^53.
-        let m = (d.abs() * (1u64 << 53) as f64) as u128;
-        Self::normalize(m, i64::from(e) - 53, up)
+        let limbs = sig.as_limbs();
+        let Some((&top, rest)) = limbs.split_last() else {
+            return if up { Mag::INFINITY } else { Mag::ZERO };
+        };
+        // x = 0.1b₂b₃…₂ · 2^e, the top limb's highest bit the leading 1.
+        let width = 8 * std::mem::size_of_val(&top) as u32;
+        // A limb is 32 bits on some targets, 64 on this one.
+        #[allow(clippy::useless_conversion)]
+        let top = u64::from(top);
+        let shift = width - BITS;
+        let head = top >> shift;
+        let lost = top & ((1u64 << shift) - 1) != 0 || rest.iter().any(|&l| l != 0);
+        Self::normalize(
+            u128::from(head + u64::from(up && lost)),
+            i64::from(e) - i64::from(BITS),
+            up,
+        )
     }
 
     /// Whether this is 0.
