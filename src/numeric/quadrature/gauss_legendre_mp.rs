@@ -502,7 +502,7 @@ const ORDERS: [usize; 9] = [8, 12, 16, 24, 32, 48, 64, 96, 128];
 /// ```
 pub fn gauss_legendre_certified(
     f: &(dyn Fn(&Ball) -> Ball + Sync),
-    fz: &dyn Fn(&CBall) -> CBall,
+    fz: &(dyn Fn(&CBall) -> CBall + Sync),
     a: &Float,
     b: &Float,
     prec: u32,
@@ -510,104 +510,192 @@ pub fn gauss_legendre_certified(
     max_panels: usize,
 ) -> Quadrature {
     use rug::float::Round;
-    const DISK_PREC: u32 = 64;
     let (a, b) = (Float::with_val(prec, a), Float::with_val(prec, b));
     let whole = Float::with_val(prec, &b - &a).abs();
-    let mut sum = Ball::exact(Float::with_val(prec, 0));
     let mut truncation = Float::with_val(64, 0);
     let mut evaluations = 0u64;
     let mut converged = true;
-    let mut panels = 0usize;
-    let mut stack = vec![(a, b)];
+    // The panels are chosen first, a generation of bisections at a time (each generation's
+    // disk bounds in parallel), and all their nodes are then evaluated in one parallel pass:
+    // the cores stay busy, where a fork–join per panel left one idle while the other bounded
+    // the next panel.
+    let mut created = 1usize;
+    let mut rules: Vec<(Float, Float, usize)> = Vec::new();
+    let mut generation = vec![(a, b)];
+    while !generation.is_empty() {
+        let choose = |(lo, hi): &(Float, Float)| choose_panel(fz, lo, hi, &whole, tol, prec);
+        // A lone panel is bounded here: a value that needs no more starts no thread pool.
+        let choices: Vec<PanelChoice> = if generation.len() == 1 {
+            generation.iter().map(choose).collect()
+        } else {
+            generation.par_iter().map(choose).collect()
+        };
+        let mut next = Vec::new();
+        for ((lo, hi), choice) in generation.into_iter().zip(choices) {
+            evaluations += choice.disk_evaluations;
+            // The bounds add up rounded up: the total may only grow.
+            let mut add_up = |bound: &Float| {
+                truncation = Float::with_val_round(64, &truncation + bound, Round::Up).0;
+            };
+            match choice.best {
+                Some((0, bound)) => add_up(&bound),
+                Some((k, bound)) => {
+                    add_up(&bound);
+                    evaluations += k as u64;
+                    rules.push((lo, hi, k));
+                }
+                None if created + 2 <= max_panels => {
+                    created += 2;
+                    let mid = Float::with_val(prec, &lo + &hi) / 2u32;
+                    next.push((lo, mid.clone()));
+                    next.push((mid, hi));
+                }
+                None => {
+                    converged = false;
+                    add_up(
+                        &choice
+                            .crude
+                            .unwrap_or_else(|| Float::with_val(64, rug::float::Special::Infinity)),
+                    );
+                }
+            }
+        }
+        generation = next;
+    }
+    // Left to right, so that the sum's rounding does not depend on the order panels were found.
+    rules.sort_by(|x, y| x.0.partial_cmp(&y.0).expect("finite panel ends"));
+    let sum = panels_sum(f, &rules, prec);
+    let mut q = bounded(&sum, &truncation, evaluations, 0);
+    q.converged = converged && q.error.is_finite();
+    q
+}
+
+/// What [`gauss_legendre_certified`] does with one panel: `best` is (0, 2hM) when the crude
+/// bound meets its share, (k, truncation bound) for the fewest nodes that do, `None` to bisect;
+/// `crude` the least 2hM seen (the panel's bound if it may not be bisected).
+struct PanelChoice {
+    best: Option<(usize, Float)>,
+    crude: Option<Float>,
+    disk_evaluations: u64,
+}
+
+fn choose_panel(
+    fz: &(dyn Fn(&CBall) -> CBall + Sync),
+    lo: &Float,
+    hi: &Float,
+    whole: &Float,
+    tol: &Float,
+    prec: u32,
+) -> PanelChoice {
+    use rug::float::Round;
+    const DISK_PREC: u32 = 64;
     // Enclosing a k-point rule's nodes costs some k²·(prec + 1.3k) bit operations, once per
     // order, against k integrand evaluations per panel: past about prec/4 nodes a panel is
     // cheaper bisected than served by a larger rule (measured on the albedo band at 25 and 60
     // digits, where the cap halves and quarters the instructions of a lone grazing value).
     let max_order = (prec as usize / 4).max(48);
-    while let Some((lo, hi)) = stack.pop() {
-        let half = Float::with_val_round(prec, &hi - &lo, Round::Up).0 >> 1u32;
-        let share = if whole.is_zero() {
-            tol.clone()
-        } else {
-            Float::with_val(prec, tol * Float::with_val(prec, &hi - &lo).abs()) / &whole
-        };
-        // The disk's centre at 64 bits, its rounding added to the radius.
-        let centre = Ball::exact(lo.clone())
-            .add(&Ball::exact(hi.clone()))
-            .mul_pow2(-1);
-        let centre = centre.with_prec(DISK_PREC);
-        let h = Mag::from_float(&half);
-        // (panel bound 2hM if negligible, else (k, truncation bound)), the fewest nodes.
-        let mut best: Option<(usize, Float)> = None;
-        let mut crude: Option<Float> = None;
-        for &(num, den) in &RHOS {
-            let reach = Mag::from_u64(num * num + den * den)
-                .div(&Mag::from_u64(2 * num * den))
-                .mul(&h)
-                .add(&centre.rad());
-            let disk = CBall::new(centre.mid(), Float::with_val(DISK_PREC, 0), reach);
-            let m = fz(&disk).abs_upper();
-            evaluations += 1;
-            if !m.is_finite() {
-                continue;
-            }
-            let m = m.to_float();
-            let whole_panel = Float::with_val_round(64, &m * &half, Round::Up).0 << 1u32;
-            if crude.as_ref().is_none_or(|c| whole_panel < *c) {
-                crude = Some(whole_panel.clone());
-            }
-            if whole_panel <= share {
-                best = Some((0, whole_panel));
-                break;
-            }
-            let rho = rug::Rational::from((num, den));
-            // ln of the bound in f64 steers past the orders that cannot meet the share (with a
-            // nat to spare); the bound itself is then evaluated rigorously at the rest.
-            let (ln_rho, ln_share) = ((num as f64 / den as f64).ln(), share.to_f64().ln());
-            let ln_head = (half.to_f64() * m.to_f64() * 64.0 / 15.0).ln()
-                - (1.0 - (-2.0 * ln_rho).exp()).ln();
-            if let Some((k, t)) = ORDERS
-                .iter()
-                .filter(|&&k| k <= max_order)
-                .filter(|&&k| ln_head - 2.0 * k as f64 * ln_rho <= ln_share + 1.0)
-                .map(|&k| (k, ellipse_truncation(&half, &m, &rho, k)))
-                .find(|(_, t)| *t <= share)
-            {
-                // The widest ellipse that meets the share: a narrower one needs more nodes
-                // unless |f| grows faster than ρ^(2k) falls, which the lobes' bands do not.
-                best = Some((k, t));
-                break;
-            }
+    let half = Float::with_val_round(prec, hi - lo, Round::Up).0 >> 1u32;
+    let share = if whole.is_zero() {
+        tol.clone()
+    } else {
+        Float::with_val(prec, tol * Float::with_val(prec, hi - lo).abs()) / whole
+    };
+    // The disk's centre at 64 bits, its rounding added to the radius.
+    let centre = Ball::exact(lo.clone())
+        .add(&Ball::exact(hi.clone()))
+        .mul_pow2(-1);
+    let centre = centre.with_prec(DISK_PREC);
+    let h = Mag::from_float(&half);
+    let mut choice = PanelChoice {
+        best: None,
+        crude: None,
+        disk_evaluations: 0,
+    };
+    for &(num, den) in &RHOS {
+        let reach = Mag::from_u64(num * num + den * den)
+            .div(&Mag::from_u64(2 * num * den))
+            .mul(&h)
+            .add(&centre.rad());
+        let disk = CBall::new(centre.mid(), Float::with_val(DISK_PREC, 0), reach);
+        let m = fz(&disk).abs_upper();
+        choice.disk_evaluations += 1;
+        if !m.is_finite() {
+            continue;
         }
-        panels += 1;
-        // The bounds add up rounded up: the total may only grow.
-        let mut add_up = |bound: &Float| {
-            truncation = Float::with_val_round(64, &truncation + bound, Round::Up).0;
-        };
-        match best {
-            Some((0, bound)) => add_up(&bound),
-            Some((k, bound)) => {
-                let nodes = gauss_legendre_nodes_enclosed(k, prec);
-                sum = sum.add(&apply_ball(f, &lo, &hi, &nodes));
-                add_up(&bound);
-                evaluations += k as u64;
-            }
-            None if panels + stack.len() < max_panels => {
-                let mid = Float::with_val(prec, &lo + &hi) / 2u32;
-                stack.push((mid.clone(), hi));
-                stack.push((lo, mid));
-            }
-            None => {
-                converged = false;
-                add_up(
-                    &crude.unwrap_or_else(|| Float::with_val(64, rug::float::Special::Infinity)),
-                );
-            }
+        let m = m.to_float();
+        let whole_panel = Float::with_val_round(64, &m * &half, Round::Up).0 << 1u32;
+        if choice.crude.as_ref().is_none_or(|c| whole_panel < *c) {
+            choice.crude = Some(whole_panel.clone());
+        }
+        if whole_panel <= share {
+            choice.best = Some((0, whole_panel));
+            break;
+        }
+        let rho = rug::Rational::from((num, den));
+        // ln of the bound in f64 steers past the orders that cannot meet the share (with a
+        // nat to spare); the bound itself is then evaluated rigorously at the rest.
+        let (ln_rho, ln_share) = ((num as f64 / den as f64).ln(), share.to_f64().ln());
+        let ln_head =
+            (half.to_f64() * m.to_f64() * 64.0 / 15.0).ln() - (1.0 - (-2.0 * ln_rho).exp()).ln();
+        if let Some((k, t)) = ORDERS
+            .iter()
+            .filter(|&&k| k <= max_order)
+            .filter(|&&k| ln_head - 2.0 * k as f64 * ln_rho <= ln_share + 1.0)
+            .map(|&k| (k, ellipse_truncation(&half, &m, &rho, k)))
+            .find(|(_, t)| *t <= share)
+        {
+            // The widest ellipse that meets the share: a narrower one needs more nodes
+            // unless |f| grows faster than ρ^(2k) falls, which the lobes' bands do not.
+            choice.best = Some((k, t));
+            break;
         }
     }
-    let mut q = bounded(&sum, &truncation, evaluations, 0);
-    q.converged = converged && q.error.is_finite();
-    q
+    choice
+}
+
+/// Σ over the panels [lo, hi] of their k-point rules, each Σ wᵢ f(xᵢ) times the half-width: one
+/// parallel pass over every node of every panel (the node sets, cached per thread, fetched
+/// here), then the terms summed in order.
+fn panels_sum(
+    f: &(dyn Fn(&Ball) -> Ball + Sync),
+    rules: &[(Float, Float, usize)],
+    prec: u32,
+) -> Ball {
+    let node_sets: Vec<EnclosedNodes> = rules
+        .iter()
+        .map(|&(_, _, k)| gauss_legendre_nodes_enclosed(k, prec))
+        .collect();
+    let maps: Vec<(Ball, Ball)> = rules
+        .iter()
+        .map(|(lo, hi, _)| {
+            let (a, b) = (Ball::exact(lo.clone()), Ball::exact(hi.clone()));
+            (a.add(&b).mul_pow2(-1), b.sub(&a).mul_pow2(-1))
+        })
+        .collect();
+    let items: Vec<(usize, &(Ball, Ball))> = node_sets
+        .iter()
+        .enumerate()
+        .flat_map(|(i, nodes)| nodes.iter().map(move |n| (i, n)))
+        .collect();
+    if items.is_empty() {
+        return Ball::exact(Float::with_val(prec, 0));
+    }
+    let terms: Vec<Ball> = items
+        .par_iter()
+        .map(|&(i, (x, w))| {
+            let (c, r) = &maps[i];
+            f(&r.mul(x).add(c)).mul(w)
+        })
+        .collect();
+    let zero = || Ball::exact(Float::with_val(prec, 0));
+    let mut panel_sums = vec![zero(); rules.len()];
+    for (&(i, _), t) in items.iter().zip(&terms) {
+        panel_sums[i] = panel_sums[i].add(t);
+    }
+    panel_sums
+        .iter()
+        .zip(&maps)
+        .fold(zero(), |s, (p, (_, r))| s.add(&p.mul(r)))
 }
 
 /// ∫ₐᵇ p for a polynomial p of degree ≤ `degree`, with the ⌈(degree + 1)/2⌉-point rule, which
