@@ -92,11 +92,16 @@ pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball, slack_bits: u32) -> Resu
     if s.mid_ref().is_zero() && s.rad().is_zero() {
         return finite(full);
     }
-    let band = Band::new(brdf, &s, &c, n, p);
+    // The band is asked for 2^(slack_bits − p) of E: its nodes need only 24 bits beyond that
+    // (a few thousand terms of some sixty rounded operations each stay below 2⁻⁷ of the
+    // tolerance). At 25 digits inside the Ziv loop that is 127 bits — two limbs, where MPFR's
+    // products, sums and roots take their fast paths — for a p of 147.
+    let q = (p.saturating_sub(slack_bits) + 24).clamp(64, p);
+    let band = Band::new(brdf, &s.with_prec(q), &c.with_prec(q), &n.with_prec(q), q);
     let disk_band = band.map(|b| CBall::from_ball(&b.with_prec(64)));
     // Folded at π/2 and θ = (π/2)·τ over τ ∈ [0, 1]: the rule's ends are exact, π is a ball
     // inside the integrand.
-    let half_pi = pi.mul_pow2(-1);
+    let half_pi = Ball::pi(q).mul_pow2(-1);
     let half_pi_z = CBall::from_ball(&half_pi.with_prec(64));
     let f = |tau: &Ball| band.folded(&tau.mul(&half_pi)).mul(&half_pi);
     let fz = |tau: &CBall| disk_band.folded(&tau.mul(&half_pi_z)).mul(&half_pi_z);
@@ -107,9 +112,9 @@ pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball, slack_bits: u32) -> Resu
     )
     .max(&Float::with_val(p, full.mid_ref().abs_ref()));
     let tol = scale >> p.saturating_sub(slack_bits).max(24);
-    let (zero, one) = (Float::with_val(p, 0), Float::with_val(p, 1));
-    let q = gauss_legendre_certified(&f, &fz, &zero, &one, p, &tol, 1 << 12);
-    let band_ball = Ball::new(q.value, Mag::from_float(&q.error));
+    let (zero, one) = (Float::with_val(q, 0), Float::with_val(q, 1));
+    let rule = gauss_legendre_certified(&f, &fz, &zero, &one, q, &tol, 1 << 12);
+    let band_ball = Ball::new(rule.value, Mag::from_float(&rule.error));
     finite(full.add(&band_ball))
 }
 
