@@ -109,16 +109,43 @@ fn rational() -> impl Strategy<Value = Rational> {
     (-100_000i64..100_000, 1i64..10_000).prop_map(|(a, b)| Rational::from((a, b)))
 }
 
-/// The value of f at a rational point, enclosed at `p` bits by rounding down and up.
-fn ends_at(p: u32, x: &Rational, f: fn(&Float) -> (Float, Float)) -> (Rational, Rational) {
-    let (lo, hi) = f(&Float::with_val(p, x));
+/// The value of f at a dyadic rational point, enclosed at `p` bits by rounding down and up. The
+/// point is held exactly (at as many bits as its numerator has): rounded to `p` bits first, it
+/// could fall outside the ball it was drawn from.
+fn ends_at(p: u32, x: &Rational, f: fn(&Float, u32) -> (Float, Float)) -> (Rational, Rational) {
+    let bits = x.numer().significant_bits().max(p);
+    let exact = Float::with_val(bits, x);
+    assert!(q(&exact) == *x, "the point {x} is not dyadic");
+    let (lo, hi) = f(&exact, p);
     (q(&lo), q(&hi))
+}
+
+/// Whether `got` holds f(x), decided on MPFR's enclosures of f(x) from `first` bits up: held when
+/// both ends are in the ball, refused when neither interval meets the other, else decided again at
+/// twice the precision (a bound as sharp as the series remainder of atan at a tiny x needs many
+/// bits to tell from the value). Still undecided at 2¹⁶ bits, f(x) sits within 2⁻⁶⁰⁰⁰⁰ of the
+/// ball's edge, and the ball is taken to hold it.
+fn holds_value(got: &Ball, x: &Rational, first: u32, f: fn(&Float, u32) -> (Float, Float)) -> bool {
+    if !got.is_finite() {
+        return true;
+    }
+    let (m, r) = (q(got.mid_ref()), mag_q(got.rad()));
+    let mut wide = first;
+    loop {
+        let (lo, hi) = ends_at(wide, x, f);
+        if holds(got, &lo) && holds(got, &hi) {
+            return true;
+        }
+        if hi < Rational::from(&m - &r) || lo > Rational::from(&m + &r) || wide >= 1 << 16 {
+            return wide >= 1 << 16;
+        }
+        wide *= 2;
+    }
 }
 
 macro_rules! directed {
     ($name:ident, $method:ident) => {
-        fn $name(x: &Float) -> (Float, Float) {
-            let p = x.prec();
+        fn $name(x: &Float, p: u32) -> (Float, Float) {
             (
                 Float::with_val_round(p, x.$method(), Round::Down).0,
                 Float::with_val_round(p, x.$method(), Round::Up).0,
@@ -184,18 +211,16 @@ proptest! {
         }
     }
 
-    /// atan, √, exp, 2ˣ, expm1 and ln: the result holds f at points of the input ball, f enclosed at
-    /// four times the precision plus 64 bits.
+    /// atan, √, exp, 2ˣ, expm1 and ln: the result holds f at points of the input ball, f enclosed
+    /// from four times the precision plus 64 bits up.
     #[test]
     fn functions_hold_every_value_of_the_input(
         x in (-40_000i64..40_000, 1i64..1000), p in 16u32..300, k in 0u32..200, t in -2i32..=2,
     ) {
         let x = Rational::from(x);
         let (b, point) = ball_and_point(&x, p, k, t);
-        let wide = 4 * p + 64;
-        let check = |name: &str, got: Ball, f: fn(&Float) -> (Float, Float)| {
-            let (lo, hi) = ends_at(wide, &point, f);
-            assert!(holds(&got, &lo) && holds(&got, &hi), "{name} of {b:?} at {point}: {got:?}");
+        let check = |name: &str, got: Ball, f: fn(&Float, u32) -> (Float, Float)| {
+            assert!(holds_value(&got, &point, 4 * p + 64, f), "{name} of {b:?} at {point}: {got:?}");
         };
         check("atan", b.atan(), atan_ends);
         if point > 0 {
