@@ -308,10 +308,13 @@ impl Mag {
         if self.is_zero() || !o.is_finite() {
             return Mag::ZERO;
         }
-        let num = u128::from(self.man) << 64;
-        let den = u128::from(o.man);
+        // 30 bits over 30 bits with 34 bits of headroom: a quotient of at least 34 bits, whose
+        // ceiling rounds up to the same 30 bits as the exact quotient would (and in u64, where a
+        // u128 division is a library call).
+        let num = u64::from(self.man) << 34;
+        let den = u64::from(o.man);
         let q = num.div_ceil(den);
-        Self::up(q, self.exp - 64 - o.exp)
+        Self::up(u128::from(q), self.exp - 34 - o.exp)
     }
 
     /// a − b rounded down, and 0 when b ≥ a.
