@@ -253,6 +253,43 @@ proptest! {
         }
     }
 
+    /// atan, ln and exp of an exact float, at one limb to past the table route's last precision
+    /// (320 bits) and over exponents from 2⁻²⁰⁰ to 2²⁰⁰ (atan's four branches: either sign,
+    /// either side of 1; ln on either side of 1 and next to it; exp up to 2²¹): the ball holds
+    /// MPFR's value and is as tight as MPFR's correctly rounded one (within an ulp of the value).
+    #[test]
+    fn atan_ln_and_exp_of_a_float_are_held_to_an_ulp(
+        num in -1_000_000_000i64..1_000_000_000, den in 1i64..1_000_000_000, e in -200i32..200,
+        p in 2u32..400, near_one in any::<bool>(),
+    ) {
+        let x = if near_one {
+            // 1 + num·2^(−|e|−30): where ln loses its relative accuracy if a reduction cancels.
+            Float::with_val(p, 1) + (Float::with_val(p, num) >> (e.unsigned_abs() + 30))
+        } else {
+            Float::with_val(p, Rational::from((num, den))) << e
+        };
+        let ulp_bound = |v: &Float| {
+            v.get_exp().map_or(Rational::from(0), |e| Rational::from(1) << (e - p as i32 + 1).max(-100_000))
+        };
+        let check = |name: &str, got: Ball, f: fn(&Float, u32) -> (Float, Float)| {
+            prop_assert!(holds_value(&got, &q(&x), 4 * p + 64, f), "{} of {}: {:?}", name, x, got);
+            let (_, hi) = f(&x, 4 * p + 64);
+            prop_assert!(
+                mag_q(got.rad()) <= ulp_bound(&hi),
+                "{} of {} at {} bits: radius {} above an ulp", name, x, p, got.rad().to_float()
+            );
+            Ok(())
+        };
+        check("atan", Ball::exact(x.clone()).atan(), atan_ends)?;
+        if x > 0 {
+            check("ln", Ball::exact(x.clone()).ln(), ln_ends)?;
+        }
+        if x.clone().abs() < (1u32 << 21) {
+            // Past 2²⁰ MPFR's own exp serves: both sides of the switch.
+            check("exp", Ball::exact(x.clone()).exp(), exp_ends)?;
+        }
+    }
+
     /// The decision from one conversion of the midpoint never differs from deciding both ends
     /// (at four times the precision, so that the ends themselves are exact): never a digit the
     /// ball does not determine.

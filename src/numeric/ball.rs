@@ -39,6 +39,8 @@ use rug::{Float, Integer, Rational};
 use super::interval::Interval;
 use super::mag::Mag;
 
+mod elementary;
+
 /// m ± r: a midpoint float and a radius bound (module docs). A ball with an infinite radius
 /// encloses the whole line: nothing is known.
 #[derive(Clone, Debug, PartialEq)]
@@ -611,7 +613,9 @@ impl Ball {
     /// ```
     pub fn exp(&self) -> Ball {
         // e^m (e^r − 1), with e^m ≤ |mid| + err.
-        self.growing(nearest(self.prec(), self.mid.exp_ref()), false)
+        let p = self.prec();
+        let value = elementary::exp(&self.mid, p).unwrap_or_else(|| nearest(p, self.mid.exp_ref()));
+        self.growing(value, false)
     }
 
     /// 2ˣ.
@@ -705,7 +709,10 @@ impl Ball {
     /// assert!(q.contains(&Float::with_val(300, rug::float::Constant::Pi)));
     /// ```
     pub fn atan(&self) -> Ball {
-        self.contracting(nearest(self.prec(), self.mid.atan_ref()))
+        let p = self.prec();
+        let value =
+            elementary::atan(&self.mid, p).unwrap_or_else(|| nearest(p, self.mid.atan_ref()));
+        self.contracting(value)
     }
 
     /// f(m ± r) for an f with |f′| ≤ 1 everywhere, from f(m) rounded to nearest: radius r + err.
@@ -733,7 +740,8 @@ impl Ball {
         if lower.is_zero() {
             return Ball::entire(p);
         }
-        let (mid, err) = nearest(p, self.mid.ln_ref());
+        let (mid, err) =
+            elementary::ln(&self.mid, p).unwrap_or_else(|| nearest(p, self.mid.ln_ref()));
         Ball::new(mid, self.rad.div(&lower).add(&err))
     }
 }
