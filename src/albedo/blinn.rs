@@ -92,11 +92,13 @@ pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball, slack_bits: u32) -> Resu
     if s.mid_ref().is_zero() && s.rad().is_zero() {
         return finite(full);
     }
-    // The band is asked for 2^(slack_bits − p) of E: its nodes need only 24 bits beyond that
-    // (a few thousand terms of some sixty rounded operations each stay below 2⁻⁷ of the
-    // tolerance). At 25 digits inside the Ziv loop that is 127 bits — two limbs, where MPFR's
-    // products, sums and roots take their fast paths — for a p of 147.
-    let q = (p.saturating_sub(slack_bits) + 24).clamp(64, p);
+    // The band is asked for 2^(slack_bits − p) of E: its nodes need only 16 bits beyond that.
+    // Each node's sixty-odd rounded operations put some 2⁶·2^(−q) of its value in its radius,
+    // and the rule's weights sum these to about 2⁶·2^(−q)·∫|g| — some 2⁻¹⁰ of the tolerance
+    // (measured: 2⁻¹⁰⁹ to 2⁻¹¹⁵ of E on the grazing cases, against 2⁻¹⁰³ asked). At 25 digits
+    // inside the Ziv loop that is 119 bits for a p of 147: two limbs, where MPFR's products and
+    // sums take their fast paths, as do the series of `Ball`'s ln, exp and atan at 8 bits more.
+    let q = (p.saturating_sub(slack_bits) + 16).clamp(64, p);
     let band = Band::new(brdf, &s.with_prec(q), &c.with_prec(q), &n.with_prec(q), q);
     let disk_band = band.map(|b| CBall::from_ball(&b.with_prec(64)));
     // Folded at π/2 and θ = (π/2)·τ over τ ∈ [0, 1]: the rule's ends are exact, π is a ball
