@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Mutation check of the rounding decision, the enclosures (intervals, balls with their radius
-# arithmetic, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
+# arithmetic, its table-driven ln, exp and atan, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
 # below weakens one line of the source; the tests named must fail on every one. The tree is restored after each mutant (and on exit), so the
 # check never leaves a mutated file behind.
 #
@@ -11,7 +11,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 . scripts/ensure-m4.sh
 
 # Four entries per mutant: file, the exact line to replace, its replacement, the tests that must
-# catch it.
+# catch it (`lib` for the library's unit tests).
 MUTANTS=(
   'src/numeric/ziv_rounding.rs'
     '        let hi = self.round_end(a.hi())?;'
@@ -194,8 +194,8 @@ MUTANTS=(
     '        CBall::from_parts(mid, e_m.mul(&self.rad).add(&err))'
     'certified_quadrature'
   'src/numeric/quadrature/gauss_legendre_mp.rs'
-    '            if whole_panel <= share {'
-    '            if true {'
+    '        if whole_panel <= share {'
+    '        if true {'
     'certified_quadrature'
   'src/albedo/blinn.rs'
     '        let far = side(&root, &u, &self.pi.sub(&phi0), true);'
@@ -273,6 +273,54 @@ MUTANTS=(
     '            Mag::pow2(shift)'
     '            Mag::ZERO'
     'ball'
+  'src/numeric/mag.rs'
+    '            u128::from(head + u64::from(up && lost)),'
+    '            u128::from(head),'
+    'ball'
+  'src/numeric/mag.rs'
+    '        let q = num.div_ceil(den);'
+    '        let q = num / den;'
+    'ball'
+  'src/numeric/ball/elementary.rs'
+    '        r = tables.half_pi().sub(&r);'
+    '        r = tables.half_pi().add(&r);'
+    'ball'
+  'src/numeric/ball/elementary.rs'
+    '        (f << 1u32, e - 1)'
+    '        (f << 1u32, e)'
+    'ball'
+  'src/numeric/ball/elementary.rs'
+    '    let e = tables.exp(j).mul(&series).mul_pow2(k as i32);'
+    '    let e = tables.exp(j).mul(&series).mul_pow2(k as i32 + 1);'
+    'ball'
+  'src/numeric/ball/elementary.rs'
+    '    mag_pow(t, 2 * n + 1).div(&Mag::from_u64(2 * n as u64 + 1))'
+    '    mag_pow(t, 2 * n + 3).div(&Mag::from_u64(2 * n as u64 + 1))'
+    'lib ball'
+  'src/numeric/ball/elementary.rs'
+    '    atan_tail(t, n).div(&one_minus)'
+    '    atan_tail(t, n)'
+    'lib'
+  'src/numeric/ball/elementary.rs'
+    '    let rounding = Mag::from_float(tm).mul(&Mag::pow2(2 - i64::from(prec)));'
+    '    let rounding = Mag::ZERO;'
+    'lib'
+  'src/numeric/ball/elementary.rs'
+    '    let spread = t.rad().mul(&slope(bound));'
+    '    let spread = Mag::ZERO;'
+    'lib'
+  'src/numeric/ball/elementary.rs'
+    '    let slope = Mag::from_u64(1).add(&bound.mul(&Mag::from_u64(2)));'
+    '    let slope = Mag::ZERO;'
+    'lib'
+  'src/numeric/ball/elementary.rs'
+    '    let rad = Mag::pow2(2 - i64::from(prec))'
+    '    let rad = Mag::ZERO'
+    'lib'
+  'src/numeric/quadrature/gauss_legendre_mp.rs'
+    '        .fold(zero(), |s, (p, (_, r))| s.add(&p.mul(r)))'
+    '        .fold(zero(), |s, (p, (_, r))| s.add(p))'
+    'certified_quadrature'
   'src/numeric/pi.rs'
     '                let e = a[i].1.min(b[j].1);'
     '                let e = a[i].1.max(b[j].1);'
@@ -299,7 +347,10 @@ for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   FROM="$from" TO="$to" perl -0pi -e 's/^\Q$ENV{FROM}\E$/$ENV{TO}/m' "$file"
   grep -qxF -- "$to" "$file" || { echo "mutation-check: mutant not applied in $file: $to" >&2; exit 2; }
   args=()
-  for t in $tests; do args+=(--test "$t"); done
+  # `lib` names the library's own unit tests; every other name is a file in tests/.
+  for t in $tests; do
+    if [ "$t" = lib ]; then args+=(--lib); else args+=(--test "$t"); fi
+  done
   if cargo test --release --quiet "${args[@]}" >/dev/null 2>&1; then
     echo "SURVIVED  $file: $to"
     survived=$((survived + 1))
