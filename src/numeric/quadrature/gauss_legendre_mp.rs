@@ -524,8 +524,10 @@ pub fn gauss_legendre_certified(
     let mut generation = vec![(a, b)];
     while !generation.is_empty() {
         let choose = |(lo, hi): &(Float, Float)| choose_panel(fz, lo, hi, &whole, tol, prec);
-        // A lone panel is bounded here: a value that needs no more starts no thread pool.
-        let choices: Vec<PanelChoice> = if generation.len() == 1 {
+        // The first few panels are bounded here: a value that needs no more (a lobe whose band
+        // is negligible, decided on a handful of disks) starts no thread pool, which costs more
+        // than those disks.
+        let choices: Vec<PanelChoice> = if generation.len() == 1 || created <= 8 {
             generation.iter().map(choose).collect()
         } else {
             generation.par_iter().map(choose).collect()
