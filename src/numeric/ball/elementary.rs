@@ -545,9 +545,18 @@ mod tests {
             let a = first_terms(&ball, &bound, &alternating[..8], w, atan_tail, atan_slope);
             let h = first_terms(&ball, &bound, &plus[..8], w, atanh_tail, atanh_slope);
             let e = exp_series(&ball, &bound, &tables.factorial()[..12], w);
-            assert!(a.contains(&Float::with_val(600, x.atan_ref())), "atan {t}: {a:?}");
-            assert!(h.contains(&Float::with_val(600, x.atanh_ref())), "atanh {t}: {h:?}");
-            assert!(e.contains(&Float::with_val(600, x.exp_ref())), "exp {t}: {e:?}");
+            assert!(
+                a.contains(&Float::with_val(600, x.atan_ref())),
+                "atan {t}: {a:?}"
+            );
+            assert!(
+                h.contains(&Float::with_val(600, x.atanh_ref())),
+                "atanh {t}: {h:?}"
+            );
+            assert!(
+                e.contains(&Float::with_val(600, x.exp_ref())),
+                "exp {t}: {e:?}"
+            );
         }
     }
 
