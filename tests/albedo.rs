@@ -648,3 +648,19 @@ fn an_angle_ball_is_enclosed_at_both_its_ends() {
         }
     }
 }
+
+/// The Blinn–Phong band at a caller's precision below 64 bits (n and α as doubles): it runs at
+/// that precision (not at a floor above it), and its enclosure holds the value at 200 bits.
+#[test]
+fn the_blinn_band_serves_a_precision_below_64_bits() {
+    use brdfnorm::albedo::blinn::h_frame;
+    for lobe in [Lobe::BlinnPhongBrdf, Lobe::BlinnPhong] {
+        let (n53, a53) = (Float::with_val(53, 37), Float::with_val(53, 0.5));
+        let (v, e) = h_frame(lobe, &n53, &a53).expect("a 53-bit band");
+        let (want, _) =
+            h_frame(lobe, &Float::with_val(200, 37), &Float::with_val(200, 0.5)).unwrap();
+        let gap = Float::with_val(200, &v - &want).abs();
+        // Asked for 2⁻²⁹ of E (24 bits of slack at 53): a claim of that order.
+        assert!(gap <= e && e < 1e-8, "{lobe:?}: gap {gap}, claimed {e}");
+    }
+}

@@ -98,7 +98,8 @@ pub fn h_frame_ball(lobe: Lobe, n: &Ball, alpha: &Ball, slack_bits: u32) -> Resu
     // (measured: 2⁻¹⁰⁹ to 2⁻¹¹⁵ of E on the grazing cases, against 2⁻¹⁰³ asked). At 25 digits
     // inside the Ziv loop that is 119 bits for a p of 147: two limbs, where MPFR's products and
     // sums take their fast paths, as do the series of `Ball`'s ln, exp and atan at 8 bits more.
-    let q = (p.saturating_sub(slack_bits) + 16).clamp(64, p);
+    // (At least 64 bits, never more than p: a caller's p below 64 is kept as it is.)
+    let q = (p.saturating_sub(slack_bits) + 16).max(64).min(p);
     let band = Band::new(brdf, &s.with_prec(q), &c.with_prec(q), &n.with_prec(q), q);
     let disk_band = band.map(|b| CBall::from_ball(&b.with_prec(64)));
     // Folded at π/2 and θ = (π/2)·τ over τ ∈ [0, 1]: the rule's ends are exact, π is a ball
