@@ -35,6 +35,8 @@ use crate::numeric::mag::Mag;
 /// product at w bits, while MPFR's methods grow more slowly. (60 digits in the albedo's Ziv loop
 /// take 270 bits.)
 pub(super) const LIMIT: u32 = 320;
+/// Below this precision MPFR's own algorithms are used (and cost little).
+const MIN_PREC: u32 = 8;
 
 /// Bits carried beyond the result's precision: the series' rounding (4·2^(−w)), its remainder
 /// (2^(−w)) and the reduction's few ball operations stay below 2⁻⁴ of the result's last bit, so
@@ -220,12 +222,10 @@ fn reduced_bound() -> Mag {
 /// N = `terms`, with the remainder bound `tail(T, N)` (T ≥ |t| on the ball) in the radius. `None`
 /// if |t| may exceed [`reduced_bound`].
 ///
-/// Horner's rule in u = t_m² runs in place on floats at `prec` bits, at the midpoint t_m, with
-/// an a-priori bound on its rounding instead of a radius per operation (docs/math.md): with
-/// u ≤ 2⁻¹², every partial sum stays below 1 + 2⁻¹¹, each step adds at most
-/// 2^(−prec)·(1 + 4u)·1.001 to the error carried (times u) from the step before, and the
-/// coefficients' own rounding adds 2^(−prec)·Σuⁱ — in all at most 4·|t_m|·2^(−prec) on the sum.
-/// The ball's radius r enters through the derivative: at most r·`slope`(T).
+/// Horner's rule in u = t_m² ≤ 2⁻¹⁴(1 + 2⁻⁹) runs in place on floats at `prec` bits, at the
+/// midpoint t_m, with an a-priori bound on its rounding instead of a radius per operation
+/// ([`horner`]; docs/math.md): at most 4·|t_m|·2^(−prec) on the sum, the product by t_m
+/// included. The ball's radius r enters through the derivative: at most r·`slope`(T).
 fn odd_series(
     t: &Ball,
     coefficients: &[Float],
@@ -321,13 +321,20 @@ fn finish(b: &Ball, prec: u32) -> (Float, Mag) {
     (mid, err.add(&b.rad()))
 }
 
+/// Whether the table route applies: x finite and exact at the working precision (it has at most
+/// `prec` bits, so that moving it to w bits rounds nothing), and `prec` from [`MIN_PREC`] to
+/// [`LIMIT`] (below, the Horner lemma's w ≥ 16 would not hold).
+fn in_range(x: &Float, prec: u32) -> bool {
+    x.is_finite() && x.prec() <= prec && (MIN_PREC..=LIMIT).contains(&prec)
+}
+
 /// atan x at `prec` ≤ [`LIMIT`] bits for a finite x: the value rounded to nearest and a bound on
 /// its distance from atan x (module docs); `None` where the reduction does not apply.
 pub(super) fn atan(x: &Float, prec: u32) -> Option<(Float, Mag)> {
     if x.is_zero() {
         return Some((Float::with_val(prec, 0), Mag::ZERO));
     }
-    if !x.is_finite() || prec > LIMIT {
+    if !in_range(x, prec) {
         return None;
     }
     let w = prec + GUARD;
@@ -367,12 +374,12 @@ pub(super) fn atan(x: &Float, prec: u32) -> Option<(Float, Mag)> {
 /// ln x at `prec` ≤ [`LIMIT`] bits for a finite x > 0: the value rounded to nearest and a bound
 /// on its distance from ln x (module docs); `None` where the reduction does not apply.
 pub(super) fn ln(x: &Float, prec: u32) -> Option<(Float, Mag)> {
-    if !x.is_finite() || *x <= 0 || prec > LIMIT {
+    if *x <= 0 || !in_range(x, prec) {
         return None;
     }
     let w = prec + GUARD;
     let tables = tables(w);
-    // x = f·2^e with f ∈ [1/2, 1): m = 2f ∈ [1, 2), or f itself once 2f reaches 90/64.
+    // x = f·2^e with f ∈ [1/2, 1): m = 2f ∈ [1, 90/64), or f itself once 2f reaches 90/64.
     let e = x.get_exp()?;
     let f = Float::with_val(w, x) >> e;
     // (Which side of 45/64 f falls on only picks the table point: an f64 comparison will do.)
@@ -410,7 +417,7 @@ pub(super) fn exp(x: &Float, prec: u32) -> Option<(Float, Mag)> {
     if x.is_zero() {
         return Some((Float::with_val(prec, 1), Mag::ZERO));
     }
-    if !x.is_finite() || prec > LIMIT || x.to_f64().abs() > EXP_ARGUMENT_LIMIT {
+    if !in_range(x, prec) || x.to_f64().abs() > EXP_ARGUMENT_LIMIT {
         return None;
     }
     let w = prec + GUARD;
