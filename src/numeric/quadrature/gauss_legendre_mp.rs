@@ -546,7 +546,9 @@ pub fn gauss_legendre_certified(
                     evaluations += k as u64;
                     rules.push((lo, hi, k));
                 }
-                None if created + 2 <= max_panels => {
+                // As the depth-first loop did: a split while fewer than `max_panels` panels
+                // are decided or pending, so up to max_panels + 1 in all.
+                None if created < max_panels => {
                     created += 2;
                     let mid = Float::with_val(prec, &lo + &hi) / 2u32;
                     next.push((lo, mid.clone()));
