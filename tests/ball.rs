@@ -136,8 +136,11 @@ fn holds_value(got: &Ball, x: &Rational, first: u32, f: fn(&Float, u32) -> (Floa
         if holds(got, &lo) && holds(got, &hi) {
             return true;
         }
-        if hi < Rational::from(&m - &r) || lo > Rational::from(&m + &r) || wide >= 1 << 16 {
-            return wide >= 1 << 16;
+        if hi < Rational::from(&m - &r) || lo > Rational::from(&m + &r) {
+            return false;
+        }
+        if wide >= 1 << 16 {
+            return true;
         }
         wide *= 2;
     }
@@ -269,13 +272,13 @@ proptest! {
             Float::with_val(p, Rational::from((num, den))) << e
         };
         let ulp_bound = |v: &Float| {
-            v.get_exp().map_or(Rational::from(0), |e| Rational::from(1) << (e - p as i32 + 1).max(-100_000))
+            // One ulp of the result's midpoint, a p-bit float 0.1b…b·2^e: 2^(e − p).
+            v.get_exp().map_or(Rational::from(0), |e| Rational::from(1) << (e - p as i32).max(-100_000))
         };
         let check = |name: &str, got: Ball, f: fn(&Float, u32) -> (Float, Float)| {
             prop_assert!(holds_value(&got, &q(&x), 4 * p + 64, f), "{} of {}: {:?}", name, x, got);
-            let (_, hi) = f(&x, 4 * p + 64);
             prop_assert!(
-                mag_q(got.rad()) <= ulp_bound(&hi),
+                mag_q(got.rad()) <= ulp_bound(got.mid_ref()),
                 "{} of {} at {} bits: radius {} above an ulp", name, x, p, got.rad().to_float()
             );
             Ok(())
@@ -373,4 +376,63 @@ fn a_ball_a_fifth_of_a_unit_across_a_midpoint_is_undecided() {
         Mag::from_float(&Float::with_val(64, &u * Rational::from((7, 10)))),
     );
     assert_eq!(Digits(3).decide_ball(&b), None);
+}
+
+/// The table route's edges, which random draws rarely hit: ±1 and powers of two, where atan
+/// changes branch and ln's reduction lands on c = 1 (ln 1 = 0 exactly); 45/64 and the float
+/// below 90/64, the ends of ln's table; exp at ±2²⁰ and just past, where MPFR takes over;
+/// arguments of 2^(±10⁶), where atan's t² and 1/x leave the range a double could hold; and the
+/// precisions either side of the route's limits (7, 8, 320, 321 bits). Each against MPFR at 4p + 64
+/// bits or more, within an ulp.
+#[test]
+fn atan_ln_and_exp_hold_their_edge_cases() {
+    for p in [7u32, 8, 16, 53, 64, 119, 127, 128, 200, 320, 321] {
+        let f = |s: &str| Float::with_val(p, Float::parse(s).unwrap());
+        let below_90_64 = Float::with_val(p, 90) / 64u32 - (Float::with_val(p, 1) >> p);
+        let xs = [
+            f("1"),
+            f("-1"),
+            f("2"),
+            f("0.5"),
+            f("1024"),
+            Float::with_val(p, 45) / 64u32,
+            below_90_64,
+            Float::with_val(p, 1u32 << 20),
+            -Float::with_val(p, 1u32 << 20),
+            Float::with_val(p, (1u32 << 20) + 1),
+            Float::with_val(p, 1) >> 1_000_000i32,
+            -(Float::with_val(p, 3) << 1_000_000i32),
+        ];
+        for x in xs {
+            let ulp = |v: &Float| {
+                v.get_exp()
+                    .map_or(Rational::from(0), |e| Rational::from(1) << (e - p as i32))
+            };
+            let check = |name: &str, got: Ball, f: fn(&Float, u32) -> (Float, Float)| {
+                assert!(
+                    holds_value(&got, &q(&x), 4 * p + 64, f),
+                    "{name} of {x} at {p} bits: {got:?}"
+                );
+                assert!(
+                    mag_q(got.rad()) <= ulp(got.mid_ref()),
+                    "{name} of {x} at {p} bits: radius above an ulp"
+                );
+            };
+            check("atan", Ball::exact(x.clone()).atan(), atan_ends);
+            if x > 0 {
+                check("ln", Ball::exact(x.clone()).ln(), ln_ends);
+            }
+            if x.clone().abs() < (1u32 << 21) {
+                check("exp", Ball::exact(x.clone()).exp(), exp_ends);
+            }
+        }
+        // ln 1 = 0 and atan 0 = 0 exactly, as MPFR gives them.
+        let one = Ball::exact(Float::with_val(p, 1)).ln();
+        assert!(
+            one.mid_ref().is_zero() && one.rad().is_zero(),
+            "ln 1 at {p} bits: {one:?}"
+        );
+        let zero = Ball::exact(Float::with_val(p, 0)).atan();
+        assert!(zero.mid_ref().is_zero() && zero.rad().is_zero());
+    }
 }
