@@ -3,8 +3,10 @@
 //! § What "checked" means).
 //!
 //! A [`Ball`] m ± r stands for a real x with |x − m| ≤ r. An operation computes the midpoint once,
-//! rounded to nearest (MPFR reports whether it rounded; if so the error is at most half an ulp),
-//! and the radius from the inputs' radii in a few 30-bit operations rounded up:
+//! rounded to nearest (MPFR reports whether it rounded; if so the error is at most half an ulp —
+//! except ln, exp and atan at up to 320 bits, whose midpoints come from a table and a short series
+//! within 0.57 ulp, by their own bound: `elementary`), and the radius from the inputs' radii in a
+//! few 30-bit operations rounded up:
 //!
 //! - (a ± r_a) + (b ± r_b) ⊂ (a + b) ± (r_a + r_b);
 //! - (a ± r_a)(b ± r_b) ⊂ ab ± (|a| r_b + |b| r_a + r_a r_b);
@@ -715,7 +717,8 @@ impl Ball {
         self.contracting(value)
     }
 
-    /// f(m ± r) for an f with |f′| ≤ 1 everywhere, from f(m) rounded to nearest: radius r + err.
+    /// f(m ± r) for an f with |f′| ≤ 1 everywhere, from f(m) with its error bound err: radius
+    /// r + err.
     fn contracting(&self, (mid, err): (Float, Mag)) -> Ball {
         if !self.is_finite() {
             return Ball::entire(self.prec());
