@@ -254,7 +254,25 @@ impl Mag {
             (o, self)
         };
         let d = big.exp - small.exp;
-        if d <= 64 {
+        if d <= 33 {
+            // The common case in 64 bits: 2³⁰·2³³ + 2³⁰ < 2⁶⁴, and at least 31 bits (big's
+            // mantissa is at least 2²⁹, the sum at d = 0 at least 2³⁰).
+            let m = (u64::from(big.man) << d) + u64::from(small.man);
+            let s = 64 - m.leading_zeros() - BITS;
+            let lost = m & ((1u64 << s) - 1) != 0;
+            let (mut q, mut e) = ((m >> s) + u64::from(lost), small.exp + i64::from(s));
+            if q == 1 << BITS {
+                q >>= 1;
+                e += 1;
+            }
+            if e > EXP_LIMIT {
+                return Mag::INFINITY;
+            }
+            Mag {
+                man: q as u32,
+                exp: e,
+            }
+        } else if d <= 64 {
             let m = (u128::from(big.man) << d) + u128::from(small.man);
             Self::up(m, small.exp)
         } else {
