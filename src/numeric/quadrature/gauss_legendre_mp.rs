@@ -214,10 +214,14 @@ fn apply_ball(
     nodes: &[(Ball, Ball)],
 ) -> Ball {
     let prec = a.prec();
-    let (a, b) = (Ball::exact(a.clone()), Ball::exact(b.clone()));
-    let c = a.add(&b).mul_pow2(-1);
-    let r = b.sub(&a).mul_pow2(-1);
+    let (c, r) = affine(a, b);
     node_sum(&|x: &Ball| f(&r.mul(x).add(&c)), nodes, prec).mul(&r)
+}
+
+/// The map x ↦ c + r·x of [−1, 1] onto [a, b], as balls (c, r) = ((a + b)/2, (b − a)/2).
+fn affine(a: &Float, b: &Float) -> (Ball, Ball) {
+    let (a, b) = (Ball::exact(a.clone()), Ball::exact(b.clone()));
+    (a.add(&b).mul_pow2(-1), b.sub(&a).mul_pow2(-1))
 }
 
 /// A ball containing Σ wᵢ f(xᵢ) for the exact nodes and weights of any Gauss rule, from their
@@ -669,13 +673,7 @@ fn panels_sum(
         .iter()
         .map(|&(_, _, k)| gauss_legendre_nodes_enclosed(k, prec))
         .collect();
-    let maps: Vec<(Ball, Ball)> = rules
-        .iter()
-        .map(|(lo, hi, _)| {
-            let (a, b) = (Ball::exact(lo.clone()), Ball::exact(hi.clone()));
-            (a.add(&b).mul_pow2(-1), b.sub(&a).mul_pow2(-1))
-        })
-        .collect();
+    let maps: Vec<(Ball, Ball)> = rules.iter().map(|(lo, hi, _)| affine(lo, hi)).collect();
     let items: Vec<(usize, &(Ball, Ball))> = node_sets
         .iter()
         .enumerate()
