@@ -217,9 +217,20 @@ impl Mag {
         if k == 0 {
             return Mag::ZERO;
         }
+        let power = b.pow_u(k - 1);
+        Mag::from_u64(u64::from(k)).mul(r).mul(&power)
+    }
+
+    /// xᵏ by squaring, each product rounded up.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Mag;
+    /// assert_eq!(Mag::from_u64(3).pow_u(4), Mag::from_u64(81));
+    /// assert_eq!(Mag::pow2(-7).pow_u(0), Mag::from_u64(1));
+    /// ```
+    pub fn pow_u(&self, k: u32) -> Mag {
         let mut power = Mag::from_u64(1);
-        // b^(k−1) by squaring, each product rounded up.
-        let (mut base, mut e) = (*b, k - 1);
+        let (mut base, mut e) = (*self, k);
         while e > 0 {
             if e & 1 == 1 {
                 power = power.mul(&base);
@@ -227,7 +238,7 @@ impl Mag {
             base = base.mul(&base);
             e >>= 1;
         }
-        Mag::from_u64(u64::from(k)).mul(r).mul(&power)
+        power
     }
 
     /// a + b rounded up.

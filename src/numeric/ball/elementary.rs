@@ -101,30 +101,24 @@ impl Tables {
         }
     }
 
+    /// f(j/64) by MPFR at this precision, rounded to nearest with its rounding error.
+    fn point(&self, j: i32, f: impl Fn(&Float, u32) -> (Float, Mag)) -> Ball {
+        let (v, err) = f(&(Float::with_val(self.prec, j) >> STEP_BITS), self.prec);
+        Ball::new(v, err)
+    }
+
     fn atan(&self, j: usize) -> &Ball {
-        self.atan[j].get_or_init(|| {
-            let c = Float::with_val(self.prec, j) >> STEP_BITS;
-            let (v, err) = nearest(self.prec, c.atan_ref());
-            Ball::new(v, err)
-        })
+        self.atan[j].get_or_init(|| self.point(j as i32, |c, p| nearest(p, c.atan_ref())))
     }
 
     fn ln(&self, j: usize) -> &Ball {
-        self.ln[j - LN_FIRST].get_or_init(|| {
-            let c = Float::with_val(self.prec, j) >> STEP_BITS;
-            let (v, err) = nearest(self.prec, c.ln_ref());
-            Ball::new(v, err)
-        })
+        self.ln[j - LN_FIRST].get_or_init(|| self.point(j as i32, |c, p| nearest(p, c.ln_ref())))
     }
 
     /// exp(j/64) for −23 ≤ j ≤ 23.
     fn exp(&self, j: i32) -> &Ball {
         let i = usize::try_from(j + EXP_HALF as i32).expect("j ≥ −23");
-        self.exp[i].get_or_init(|| {
-            let c = Float::with_val(self.prec, j) >> STEP_BITS;
-            let (v, err) = nearest(self.prec, c.exp_ref());
-            Ball::new(v, err)
-        })
+        self.exp[i].get_or_init(|| self.point(j, |c, p| nearest(p, c.exp_ref())))
     }
 
     fn ln2_wide(&self) -> &Ball {
@@ -299,14 +293,10 @@ fn atanh_slope(t: &Mag) -> Mag {
     Mag::from_u64(1).div(&Mag::from_u64(1).sub_lower(&t.mul(t)))
 }
 
-/// T^k rounded up.
-fn mag_pow(t: &Mag, k: usize) -> Mag {
-    (0..k).fold(Mag::from_u64(1), |p, _| p.mul(t))
-}
-
 /// The alternating series' remainder: T^(2N+1)/(2N + 1).
 fn atan_tail(t: &Mag, n: usize) -> Mag {
-    mag_pow(t, 2 * n + 1).div(&Mag::from_u64(2 * n as u64 + 1))
+    t.pow_u(2 * n as u32 + 1)
+        .div(&Mag::from_u64(2 * n as u64 + 1))
 }
 
 /// The positive series' remainder: T^(2N+1)/((2N + 1)(1 − T²)).
@@ -448,7 +438,7 @@ fn exp_series(s: &Ball, bound: &Mag, coefficients: &[Float], prec: u32) -> Ball 
     let n = coefficients.len();
     // N! rounded down, the divisor of an upper bound (i ≤ 40 < 2³⁰ is exact as a Mag).
     let factorial = (2..=n as u64).fold(Mag::from_u64(1), |f, i| f.mul_lower(&Mag::from_u64(i)));
-    let tail = mag_pow(bound, n).mul(&Mag::from_u64(2)).div(&factorial);
+    let tail = bound.pow_u(n as u32).mul(&Mag::from_u64(2)).div(&factorial);
     let slope = Mag::from_u64(1).add(&bound.mul(&Mag::from_u64(2)));
     let rad = Mag::pow2(2 - i64::from(prec))
         .add(&tail)
