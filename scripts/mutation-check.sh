@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Mutation check of the rounding decision, the enclosures (intervals, balls with their radius
+# Mutation check of GMP's kernel selection, the rounding decision, the enclosures (intervals, balls with their radius
 # arithmetic, its table-driven ln, exp and atan, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
 # below weakens one line of the source; the tests named must fail on every one. The tree is restored after each mutant (and on exit), so the
 # check never leaves a mutated file behind.
@@ -13,6 +13,14 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # Four entries per mutant: file, the exact line to replace, its replacement, the tests that must
 # catch it (`lib` for the library's unit tests).
 MUTANTS=(
+  'src/numeric/gmp_kernels.rs'
+    '        if !amd || family < 0x1a {'
+    '        if !amd || family <= 0x1a {'
+    'gmp_kernels'
+  'src/numeric/gmp_kernels.rs'
+    '                words[i] = zen;'
+    '                words[if i == 33 { 26 } else { i }] = zen;'
+    'gmp_kernels'
   'src/numeric/ziv_rounding.rs'
     '        let hi = self.round_end(a.hi())?;'
     '        let hi = self.round_end(a.lo())?;'

@@ -10,6 +10,8 @@ use clap::Parser;
 use cli::args::Cli;
 
 fn main() -> ExitCode {
+    // SAFETY: no other thread exists yet, so none is using GMP.
+    unsafe { cli::select_gmp_kernels() };
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) if !e.use_stderr() => {

@@ -6,6 +6,26 @@ pub mod commands;
 pub mod progress;
 pub mod request;
 
+/// The environment variable that keeps GMP's own choice of kernels when set to `gmp`.
+pub const GMP_KERNELS_VAR: &str = "BRDFNORM_GMP_KERNELS";
+
+/// Lets [`brdfnorm::numeric::gmp_kernels::select`] install GMP's Zen loops where GMP 6.3 does
+/// not recognise the processor, unless `BRDFNORM_GMP_KERNELS=gmp` asks for GMP's own choice
+/// (to measure the difference, or to rule it out). The outputs are the same either way.
+///
+/// # Safety
+///
+/// As for `select`: no other thread may be using GMP, so call it first in `main`.
+pub unsafe fn select_gmp_kernels() {
+    if std::env::var_os(GMP_KERNELS_VAR).is_some_and(|v| v == "gmp") {
+        return;
+    }
+    // SAFETY: passed on to the caller.
+    unsafe {
+        brdfnorm::numeric::gmp_kernels::select();
+    }
+}
+
 /// A clap error as the one line `brdfnorm: …` the README promises, with clap's "did you mean"
 /// when it has one; help and version requests are not errors and print as clap renders them.
 pub fn clap_error_line(e: &clap::Error) -> String {

@@ -5,6 +5,7 @@ pub mod binary;
 mod complex_ball;
 mod decimal;
 mod error;
+pub mod gmp_kernels;
 mod interval;
 mod mag;
 pub mod pi;
