@@ -13,6 +13,18 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # Four entries per mutant: file, the exact line to replace, its replacement, the tests that must
 # catch it (`lib` for the library's unit tests).
 MUTANTS=(
+  'src/numeric/complex_ball.rs'
+    '        let (of_sin, of_cos) = (cos_m.add(&rc), sin_m.add(&rc));'
+    '        let (of_sin, of_cos) = (*cos_m, sin_m.add(&rc));'
+    'certified_quadrature'
+  'src/numeric/complex_ball.rs'
+    '        let (of_sin, of_cos) = (cos_m.add(&rc), sin_m.add(&rc));'
+    '        let (of_sin, of_cos) = (cos_m.add(&rc), *sin_m);'
+    'certified_quadrature'
+  'src/numeric/complex_ball.rs'
+    '            self.trig_slopes(&abs_up(&sin).add(&es), &abs_up(&cos).add(&ec));'
+    '            self.trig_slopes(&abs_up(&cos).add(&ec), &abs_up(&sin).add(&es));'
+    'certified_quadrature'
   'src/numeric/gmp_kernels.rs'
     '        if !amd || family < 0x1a {'
     '        if !amd || family <= 0x1a {'

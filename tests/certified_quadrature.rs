@@ -115,6 +115,66 @@ proptest! {
     }
 }
 
+/// Points of the disk m ± r: its centre and 32 just inside the rim.
+fn rim(re: f64, im: f64, r: f64) -> Vec<Complex> {
+    let mut out = vec![Complex::with_val(HIGH, (re, im))];
+    for k in 0..32 {
+        let t = f64::from(k) * std::f64::consts::PI / 16.0;
+        let (dr, di) = (r * 0.999_999 * t.cos(), r * 0.999_999 * t.sin());
+        out.push(Complex::with_val(
+            HIGH,
+            (
+                Float::with_val(HIGH, re) + dr,
+                Float::with_val(HIGH, im) + di,
+            ),
+        ));
+    }
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    /// Sine and cosine near their zeros, where each disk's radius uses the other function's
+    /// modulus at the centre: a slope of |sin m| or |cos m| without the r·cosh term would miss
+    /// the rim (at m = 0, cos w − 1 ≈ −w²/2), and so would the two slopes swapped.
+    #[test]
+    fn sine_and_cosine_disks_hold_near_their_zeros(
+        quarter in -2i32..=4, off in -0.1f64..0.1, im in -1.0f64..1.0, r_exp in 1i32..30,
+    ) {
+        let re = f64::from(quarter) * std::f64::consts::FRAC_PI_2 + off;
+        let r = 2f64.powi(-r_exp);
+        let z = disk(re, im, r);
+        let (sin, cos) = z.sin_cos();
+        for x in rim(re, im, r) {
+            let (s, c) = (Complex::with_val(HIGH, x.sin_ref()), Complex::with_val(HIGH, x.cos_ref()));
+            prop_assert!(holds(&sin, &s), "sin_cos: sin on {} {} ± {}", re, im, r);
+            prop_assert!(holds(&cos, &c), "sin_cos: cos on {} {} ± {}", re, im, r);
+            prop_assert!(holds(&z.sin(), &s), "sin on {} {} ± {}", re, im, r);
+            prop_assert!(holds(&z.cos(), &c), "cos on {} {} ± {}", re, im, r);
+        }
+    }
+}
+
+/// Near a zero of sine on the real line, the cosine's disk is about r·(|sin m| + r) wide — the
+/// width the band's u^(n−1) needs at large n — not r·cosh r, as a slope of 1 would make it.
+#[test]
+fn a_cosine_disk_near_a_zero_of_sine_is_narrow() {
+    for (m, r) in [(0.0, 1e-3), (0.01, 1e-3), (0.13, 0.016), (-0.05, 1e-6)] {
+        let (sin, cos) = disk(m, 0.0, r).sin_cos();
+        let want = r * (f64::sin(f64::abs(m)) + r * 1.01) * 1.01 + 1e-18;
+        assert!(
+            cos.rad().to_float().to_f64() <= want,
+            "cos at {m} ± {r}: {} > {want}",
+            cos.rad().to_float().to_f64()
+        );
+        // The sine's slope is |cos| ≈ 1 there: its disk is about r wide, and no narrower.
+        assert!(
+            sin.rad().to_float().to_f64() >= r * 0.99,
+            "sin at {m} ± {r}"
+        );
+    }
+}
+
 #[test]
 fn disks_across_a_cut_or_a_zero_are_refused() {
     // √ and ln across (−∞, 0]; atan across i·[1, ∞); division by a disk around 0.

@@ -267,11 +267,22 @@ impl CBall {
         CBall::from_parts(mid, e_m.mul(&self.rad.expm1()).add(&err))
     }
 
-    /// cosh(|Im m| + r) rounded up: a bound of |sin| and |cos| over the disk
-    /// (|sin(x + iy)|, |cos(x + iy)| ≤ cosh y), via cosh y ≤ 1 + (eʸ − 1)/2.
-    fn trig_slope(&self) -> Mag {
+    /// Bounds of |cos| and of |sin| over the disk (the slopes of sin and of cos), given bounds
+    /// of |sin m| and |cos m| at the centre. With C = cosh(|Im m| + r) ≥ |sin w|, |cos w| on the
+    /// disk (|sin(x + iy)|, |cos(x + iy)| ≤ cosh y; cosh y ≤ 1 + (eʸ − 1)/2 rounded up), the
+    /// mean value bound gives |f(w)| ≤ |f(m)| + r·C for f = sin, cos, since f′ = ±(cos, sin) is
+    /// bounded by C too; each slope is the lesser of that and C.
+    ///
+    /// Near a zero of sin (the lobes' bands at θ → 0) the slope of cos is then about |sin m| + r
+    /// rather than 1: a power u^(n−1) of a cosine's disk grows by exp(n·r·|sin m|) instead of
+    /// exp(n·r), which for n = 10⁵ decides whether a panel is a thousandth of the band or a
+    /// tenth.
+    fn trig_slopes(&self, sin_m: &Mag, cos_m: &Mag) -> (Mag, Mag) {
         let y = Mag::from_float(self.mid.imag()).add(&self.rad);
-        Mag::from_u64(1).add(&y.expm1().mul(&Mag::pow2(-1)))
+        let c = Mag::from_u64(1).add(&y.expm1().mul(&Mag::pow2(-1)));
+        let rc = self.rad.mul(&c);
+        let (of_sin, of_cos) = (cos_m.add(&rc), sin_m.add(&rc));
+        (std::cmp::min(of_sin, c), std::cmp::min(of_cos, c))
     }
 
     /// sin z.
@@ -285,7 +296,7 @@ impl CBall {
     /// assert!(z.sin().im().contains(&sinh1));
     /// ```
     pub fn sin(&self) -> CBall {
-        self.analytic(nearest(self.prec(), self.mid.sin_ref()), self.trig_slope())
+        self.sin_cos().0
     }
 
     /// cos z.
@@ -298,7 +309,7 @@ impl CBall {
     /// assert!(z.cos().re().contains(&Float::with_val(64, 1).cosh()));
     /// ```
     pub fn cos(&self) -> CBall {
-        self.analytic(nearest(self.prec(), self.mid.cos_ref()), self.trig_slope())
+        self.sin_cos().1
     }
 
     /// zᵏ: |zᵏ − mᵏ| ≤ k·r·(|m| + r)^(k−1) on the disk (the mean value bound along the segment
@@ -323,7 +334,8 @@ impl CBall {
         CBall::from_parts(mid, rad)
     }
 
-    /// (sin z, cos z) from one MPC evaluation, with the slope bound of [`CBall::sin`] for both.
+    /// (sin z, cos z) from one MPC evaluation, each radius its rounding plus r times a bound of
+    /// the other's modulus over the disk (`trig_slopes`).
     ///
     /// ```
     /// use brdfnorm::numeric::{Ball, CBall, Mag};
@@ -339,10 +351,11 @@ impl CBall {
         let (ds, dc) = sin.sin_cos_round(&mut cos, (Round::Nearest, Round::Nearest));
         let es = rounding_error(sin.real(), ds.0).add(&rounding_error(sin.imag(), ds.1));
         let ec = rounding_error(cos.real(), dc.0).add(&rounding_error(cos.imag(), dc.1));
-        let slope = self.trig_slope();
+        let (sin_slope, cos_slope) =
+            self.trig_slopes(&abs_up(&sin).add(&es), &abs_up(&cos).add(&ec));
         (
-            self.analytic((sin, es), slope),
-            self.analytic((cos, ec), slope),
+            self.analytic((sin, es), sin_slope),
+            self.analytic((cos, ec), cos_slope),
         )
     }
 
