@@ -9,7 +9,7 @@ each command run in turn (so both see the same load), the median of ROUNDS round
 Without PREVIOUS only this build is timed. Prints one row per (lobe, n, angle): the medians, the
 ratio new / previous, and whether the printed values agree; then the slowest value of each build.
 The grid holds the cases that cost most — grazing light (85° to 89.9°), a non-integer n, n = −1
-and n = 10⁴ — beside ordinary ones.
+and n = 10⁴ and 10⁵ — beside ordinary ones.
 """
 import os, statistics, subprocess, sys, time
 
@@ -17,7 +17,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "target", "release", "brdfnorm")
 ROUNDS = int(os.environ.get("ROUNDS", "7"))
 LOBES = ["blinn-phong-brdf", "blinn-phong"]
-NS = ["-1", "0.1", "2.5", "37", "1000", "10000"]
+NS = ["-1", "0.1", "2.5", "37", "1000", "10000", "100000"]
 ANGLES = ["30", "60", "85", "89", "89.9"]
 
 
