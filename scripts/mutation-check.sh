@@ -186,8 +186,8 @@ MUTANTS=(
     '            let term = Ball::exact(y_j.mid()).mul_exact_bounded(c, c_abs);'
     'enclosed_nodes'
   'src/numeric/complex_ball.rs'
-    '        let slope = self.trig_slope();'
-    '        let slope = Mag::from_u64(1);'
+    '        (std::cmp::min(of_sin, c), std::cmp::min(of_cos, c))'
+    '        (Mag::from_u64(1), Mag::from_u64(1))'
     'certified_quadrature'
   'src/numeric/complex_ball.rs'
     '            .add(&abs_up(&o.mid).mul(&self.rad))'
@@ -202,8 +202,8 @@ MUTANTS=(
     '        true'
     'certified_quadrature'
   'src/numeric/complex_ball.rs'
-    '        Mag::from_u64(1).add(&y.expm1().mul(&Mag::pow2(-1)))'
-    '        Mag::from_u64(1)'
+    '        let c = Mag::from_u64(1).add(&y.expm1().mul(&Mag::pow2(-1)));'
+    '        let c = Mag::from_u64(1);'
     'certified_quadrature'
   'src/numeric/complex_ball.rs'
     '        let slope = Mag::from_u64(1).div(&lower);'
@@ -369,11 +369,24 @@ current=""
 restore() { [ -n "$current" ] && cp "$backup/file" "$current"; current=""; }
 trap 'restore; rm -rf "$backup"' EXIT
 
+# GMP's kernel selection acts only on AMD processors of family 1Ah (26) or later: elsewhere its
+# mutants change nothing the tests can see, so they are skipped, and said to be.
+zen5=false
+if grep -q '^vendor_id.*AuthenticAMD' /proc/cpuinfo 2>/dev/null &&
+  [ "$(awk -F: '/^cpu family/ {print $2 + 0; exit}' /proc/cpuinfo)" -ge 26 ]; then
+  zen5=true
+fi
+
 survived=0
 count=$((${#MUTANTS[@]} / 4))
 for ((i = 0; i < ${#MUTANTS[@]}; i += 4)); do
   file=${MUTANTS[i]} from=${MUTANTS[i + 1]} to=${MUTANTS[i + 2]} tests=${MUTANTS[i + 3]}
   if [ -n "${1:-}" ] && [[ "$file" != *"$1"* ]]; then
+    count=$((count - 1))
+    continue
+  fi
+  if [ "$file" = src/numeric/gmp_kernels.rs ] && ! $zen5; then
+    echo "skipped   $file: $to (not an AMD family 1Ah processor)"
     count=$((count - 1))
     continue
   fi

@@ -12,10 +12,11 @@
 //! GMP's configure lists for its `x86_64/zen` directory, and that directory's five tuned
 //! thresholds (its `gmp-mparam.h`). It does so only when every one of these holds:
 //!
-//! - the target is x86-64 Linux (where the table's layout and symbol names are the ones below);
+//! - the target is x86-64 Linux with 64-bit pointers (where the table's layout and symbol names
+//!   are the ones below);
 //! - the processor is AMD, family 1Ah or later, with BMI2 and ADX (the instructions the Zen
 //!   loops use);
-//! - the linked GMP is 6.3.0;
+//! - the GMP linked is 6.3.0, by its headers and by the version string of the library itself;
 //! - GMP's table, once initialised, holds exactly the generic entries and thresholds: had GMP
 //!   recognised the processor, some would differ, and its choice would stand.
 //!
@@ -37,40 +38,30 @@ pub enum Selection {
 /// Why GMP's own choice of kernels stands.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kept {
-    /// Not x86-64 Linux.
+    /// Not x86-64 Linux with 64-bit pointers.
     OtherTarget,
     /// Not an AMD processor of family 1Ah or later: GMP knows the processor or has no better
     /// loops for it.
     OtherProcessor,
     /// An AMD processor of family 1Ah or later without BMI2 or ADX.
     MissingInstructions,
-    /// The linked GMP is not 6.3.0, whose table layout this module knows.
+    /// The GMP linked is not 6.3.0, whose table layout this module knows.
     OtherGmp,
     /// GMP's table does not hold the generic entries: GMP chose kernels of its own.
     GmpChose,
 }
 
-impl Selection {
-    /// A short description for reports: which kernels GMP's products use and why.
-    ///
-    /// ```
-    /// use brdfnorm::numeric::gmp_kernels::{Kept, Selection};
-    /// assert_eq!(Selection::Kept(Kept::OtherProcessor).describe(), "GMP's own (GMP knows this processor or has no better loops for it)");
-    /// ```
-    pub fn describe(self) -> &'static str {
-        match self {
-            Selection::Zen => "GMP's Zen loops (GMP 6.3 does not recognise this AMD family)",
-            Selection::Kept(Kept::OtherTarget) => "GMP's own (not x86-64 Linux)",
-            Selection::Kept(Kept::OtherProcessor) => {
-                "GMP's own (GMP knows this processor or has no better loops for it)"
-            }
-            Selection::Kept(Kept::MissingInstructions) => {
-                "GMP's own (the processor lacks BMI2 or ADX)"
-            }
-            Selection::Kept(Kept::OtherGmp) => "GMP's own (not GMP 6.3.0)",
-            Selection::Kept(Kept::GmpChose) => "GMP's own (GMP chose processor-specific loops)",
-        }
-    }
+/// Which kernels GMP's table holds, as [`table`] reads it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Table {
+    /// The generic x86-64 entries and the fat build's thresholds: what GMP 6.3.0 installs on a
+    /// processor it does not recognise.
+    Generic,
+    /// The Zen entries and thresholds: what GMP installs on Zen 1 to 4, and [`select`] on
+    /// Zen 5.
+    Zen,
+    /// Neither (another processor's kernels).
+    Other,
 }
 
 /// Installs GMP's Zen kernels when the module's conditions hold (module docs), and says what it
@@ -93,20 +84,50 @@ impl Selection {
 /// function pointers, which GMP reads without synchronisation. Call it at the start of `main`,
 /// before any thread is started.
 pub unsafe fn select() -> Selection {
-    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
-    {
-        // SAFETY: the caller guarantees that no other thread uses GMP.
-        unsafe { fat::select() }
-    }
-    #[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
-    {
+    // SAFETY: the caller guarantees that no other thread uses GMP.
+    unsafe { fat::select() }
+}
+
+/// Which kernels GMP's table holds now: `None` off x86-64 Linux with 64-bit pointers, and before
+/// GMP has filled its table (its first operation does, or [`select`]). It reads the table GMP
+/// reads, so that a caller (a test) can see GMP's own choice on Zen 1 to 4 agree with the
+/// entries [`select`] writes.
+///
+/// ```
+/// use brdfnorm::numeric::gmp_kernels::{Table, table};
+/// let _ = rug::Integer::from(rug::Integer::u_pow_u(3, 5000)) * 7u32;
+/// # #[cfg(all(target_arch = "x86_64", target_os = "linux", target_pointer_width = "64"))]
+/// assert!(matches!(table(), Some(Table::Generic | Table::Zen | Table::Other)));
+/// ```
+pub fn table() -> Option<Table> {
+    fat::table()
+}
+
+/// Off x86-64 Linux with 64-bit pointers GMP's table is not this module's to read or write.
+#[cfg(not(all(
+    target_arch = "x86_64",
+    target_os = "linux",
+    target_pointer_width = "64"
+)))]
+mod fat {
+    use super::{Kept, Selection, Table};
+
+    pub(super) unsafe fn select() -> Selection {
         Selection::Kept(Kept::OtherTarget)
+    }
+
+    pub(super) fn table() -> Option<Table> {
+        None
     }
 }
 
-#[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+#[cfg(all(
+    target_arch = "x86_64",
+    target_os = "linux",
+    target_pointer_width = "64"
+))]
 mod fat {
-    use super::{Kept, Selection};
+    use super::{Kept, Selection, Table};
 
     /// `struct cpuvec_t` of GMP 6.3.0 on x86-64: 37 function pointers, then 5 thresholds
     /// (`mp_size_t`), each one machine word.
@@ -114,7 +135,8 @@ mod fat {
 
     unsafe extern "C" {
         static mut __gmpn_cpuvec: [usize; WORDS];
-        static __gmpn_cpuvec_initialized: std::ffi::c_int;
+        // GMP writes it (in `__gmpn_cpuvec_init`), hence `mut`.
+        static mut __gmpn_cpuvec_initialized: std::ffi::c_int;
         fn __gmpn_cpuvec_init();
     }
 
@@ -185,12 +207,7 @@ mod fat {
         if !instructions {
             return Selection::Kept(Kept::MissingInstructions);
         }
-        let version = (
-            gmp_mpfr_sys::gmp::VERSION,
-            gmp_mpfr_sys::gmp::VERSION_MINOR,
-            gmp_mpfr_sys::gmp::VERSION_PATCHLEVEL,
-        );
-        if version != (6, 3, 0) {
+        if !is_gmp_630() {
             return Selection::Kept(Kept::OtherGmp);
         }
         // SAFETY: GMP's own initialisation, which its first call would run anyway (only once:
@@ -203,22 +220,56 @@ mod fat {
             }
             let table = &raw mut __gmpn_cpuvec;
             let mut words = table.read();
-            let entries = entries();
-            let holds = |pick: fn(&(usize, usize, usize)) -> usize, thresholds: &[usize; 5]| {
-                entries.iter().all(|e| words[e.0] == pick(e)) && words[WORDS - 5..] == *thresholds
-            };
-            if holds(|e| e.2, &THRESHOLDS_ZEN) {
-                return Selection::Zen;
+            match classify(&words) {
+                Table::Zen => return Selection::Zen,
+                Table::Other => return Selection::Kept(Kept::GmpChose),
+                Table::Generic => {}
             }
-            if !holds(|e| e.1, &THRESHOLDS_GENERIC) {
-                return Selection::Kept(Kept::GmpChose);
-            }
-            for (i, _, zen) in entries {
+            for (i, _, zen) in entries() {
                 words[i] = zen;
             }
             words[WORDS - 5..].copy_from_slice(&THRESHOLDS_ZEN);
             table.write(words);
         }
         Selection::Zen
+    }
+
+    /// GMP 6.3.0 by its headers (the layout compiled against) and by the library's version
+    /// string (the code linked).
+    fn is_gmp_630() -> bool {
+        use gmp_mpfr_sys::gmp;
+        let headers = (gmp::VERSION, gmp::VERSION_MINOR, gmp::VERSION_PATCHLEVEL) == (6, 3, 0);
+        // SAFETY: `__gmp_version` is a constant NUL-terminated string in the library.
+        let library = unsafe { std::ffi::CStr::from_ptr(gmp::version) };
+        headers && library.to_bytes() == b"6.3.0"
+    }
+
+    /// Which kernels a table's words hold.
+    fn classify(words: &[usize; WORDS]) -> Table {
+        let entries = entries();
+        let holds = |pick: fn(&(usize, usize, usize)) -> usize, thresholds: &[usize; 5]| {
+            entries.iter().all(|e| words[e.0] == pick(e)) && words[WORDS - 5..] == *thresholds
+        };
+        if holds(|e| e.2, &THRESHOLDS_ZEN) {
+            Table::Zen
+        } else if holds(|e| e.1, &THRESHOLDS_GENERIC) {
+            Table::Generic
+        } else {
+            Table::Other
+        }
+    }
+
+    pub(super) fn table() -> Option<Table> {
+        if !is_gmp_630() {
+            return None;
+        }
+        // SAFETY: reads of the two statics GMP reads; [`super::select`]'s contract excludes a
+        // write at the same time.
+        unsafe {
+            if (&raw const __gmpn_cpuvec_initialized).read() == 0 {
+                return None;
+            }
+            Some(classify(&(&raw const __gmpn_cpuvec).read()))
+        }
     }
 }
