@@ -115,12 +115,15 @@ proptest! {
     }
 }
 
-/// Points of the disk m ± r: its centre and 32 just inside the rim.
+/// Points of the disk m ± r: its centre and 32 on the rim, pulled in by 10⁻¹² of r so that the
+/// offsets' f64 rounding cannot push them out (a looser pull would hide a missing r² term for
+/// small r).
 fn rim(re: f64, im: f64, r: f64) -> Vec<Complex> {
     let mut out = vec![Complex::with_val(HIGH, (re, im))];
+    let reach = r * (1.0 - 1e-12);
     for k in 0..32 {
         let t = f64::from(k) * std::f64::consts::PI / 16.0;
-        let (dr, di) = (r * 0.999_999 * t.cos(), r * 0.999_999 * t.sin());
+        let (dr, di) = (reach * t.cos(), reach * t.sin());
         out.push(Complex::with_val(
             HIGH,
             (
