@@ -99,9 +99,13 @@ fn kernels_compute_the_same_integers() {
     // SAFETY: no other thread of this process uses GMP (the lines above ran on this one).
     let chosen = unsafe { select() };
     assert_eq!(chosen, expected());
+    // A product, so that GMP has filled its table even where `select` left it alone.
+    let x = Integer::from(Integer::u_pow_u(3, 5000));
+    let _ = Integer::from(&x * &x);
     match chosen {
         Selection::Zen => assert_eq!(table(), Some(Table::Zen)),
-        Selection::Kept(Kept::OtherTarget) => assert_eq!(table(), None),
+        Selection::Kept(Kept::OtherTarget | Kept::OtherGmp) => assert_eq!(table(), None),
+        Selection::Kept(Kept::GmpChose) => assert_eq!(table(), Some(Table::Other)),
         Selection::Kept(_) => assert_ne!(table(), None),
     }
     // SAFETY: as above. A second call changes nothing.

@@ -22,7 +22,8 @@
 //!
 //! The kernels compute the same integers (GMP's own test suite runs them on every Zen), so no
 //! value changes, only the time; `tests/gmp_kernels.rs` checks products, squares, quotients,
-//! shifts and gcds against num-bigint, an independent implementation. No crate offers this:
+//! shifts, bitwise operations and gcds against num-bigint, an independent implementation, and on
+//! Zen 1 to 4 that GMP's own table holds the entries listed here. No crate offers this:
 //! gmp-mpfr-sys builds GMP's release as it is, and the table is GMP's internal interface, which
 //! is why every condition above is checked before one entry is written.
 
