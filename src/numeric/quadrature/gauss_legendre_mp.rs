@@ -462,9 +462,11 @@ fn ellipse_truncation(half_width: &Float, max_abs: &Float, rho: &rug::Rational, 
 /// ones next to it.
 const RHOS: [(u64, u64); 4] = [(8, 1), (4, 1), (2, 1), (3, 2)];
 
-/// The rule orders tried on each panel: a few, so that their enclosed nodes are cached (those
-/// above max(prec/4, 48) are not tried; see [`gauss_legendre_certified`]).
-const ORDERS: [usize; 9] = [8, 12, 16, 24, 32, 48, 64, 96, 128];
+/// The rule orders tried on each panel: a dozen, so that their enclosed nodes are cached (those
+/// above max(prec/4, 48) are not tried; see [`gauss_legendre_certified`]). Steps of 4 up to 32
+/// and 8 up to 48, where most panels of the albedo band land: a panel that needs 26 nodes takes
+/// 28, not 32 (5 to 10 % fewer instructions for a lone grazing value at n ≤ 37).
+const ORDERS: [usize; 12] = [8, 12, 16, 20, 24, 28, 32, 40, 48, 64, 96, 128];
 
 /// ∫ₐᵇ f with a proven bound, for f analytic near [a, b]: Gauss–Legendre panels with the
 /// Bernstein-ellipse bound, |f| bounded on each ellipse by evaluating f on a disk that contains
