@@ -28,7 +28,7 @@ fn bench(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new("factor", digits), |b| {
             b.iter(|| {
                 free_cache(FreeCache::All);
-                brdfnorm::numeric::pi::clear_cache();
+                brdfnorm::numeric::over_pi::clear_cache();
                 brdfnorm::factor_digits(Lobe::BlinnPhongBrdf, &n, digits).unwrap()
             })
         });

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Mutation check of GMP's kernel selection, the rounding decision, the enclosures (intervals, balls with their radius
-# arithmetic, its table-driven ln, exp and atan, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
+# arithmetic, its table-driven ln, exp and atan, x/π through the series' halves, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
 # below weakens one line of the source; the tests named must fail on every one. The tree is restored after each mutant (and on exit), so the
 # check never leaves a mutated file behind.
 #
@@ -360,6 +360,18 @@ MUTANTS=(
   'src/numeric/pi.rs'
     '                let e = a[i].1.min(b[j].1);'
     '                let e = a[i].1.max(b[j].1);'
+    'pi'
+  'src/numeric/over_pi.rs'
+    '    let sum = first.add(&second);'
+    '    let sum = first.add(&second.mul_pow2(-64));'
+    'pi'
+  'src/numeric/over_pi.rs'
+    '    let sum = first.add(&second);'
+    '    let sum = first.sub(&second);'
+    'pi'
+  'src/numeric/over_pi.rs'
+    '    let p2 = (i64::from(prec) - (e1 - e2) + 16).clamp(64, i64::from(prec)) as u32;'
+    '    let p2 = (i64::from(prec) - (e1 - e2) - 16).clamp(64, i64::from(prec)) as u32;'
     'pi'
 )
 

@@ -1,11 +1,13 @@
-//! π by the Chudnovsky series against MPFR's π, and F's digits through it against an
-//! evaluation with MPFR's π alone.
+//! π by the Chudnovsky series against MPFR's π, x/π through the series' halves against x divided
+//! by MPFR's π, and F's digits through it against an evaluation with MPFR's π alone.
 
 use brdfnorm::lobe::{Exponent, Lobe};
+use brdfnorm::numeric::over_pi::over_pi;
 use brdfnorm::numeric::pi::{THRESHOLD_BITS, chudnovsky, chudnovsky_inv, inv_pi, pi};
+use brdfnorm::numeric::{Ball, Mag};
 use proptest::prelude::*;
-use rug::Float;
 use rug::float::{Constant, Round};
+use rug::{Float, Rational};
 
 #[test]
 fn chudnovsky_is_mpfrs_pi_bit_for_bit_at_chosen_precisions() {
@@ -48,6 +50,81 @@ fn the_series_reciprocal_is_mpfrs_inverse_pi_bit_for_bit() {
     for prec in [64, THRESHOLD_BITS - 1, THRESHOLD_BITS, THRESHOLD_BITS + 7] {
         assert_eq!(inv_pi(prec), mpfr_inv_pi(prec), "prec {prec}");
         assert_eq!(inv_pi(prec), inv_pi(prec));
+    }
+}
+
+/// x/π by [`over_pi`] holds x/π computed with MPFR's π at 300 bits more, and its radius is
+/// within 2⁴ ulps of the value's (plus what x's own radius contributes), at each x and at
+/// precisions on both sides of the threshold. Each precision is used only here, so the first
+/// call sums the series and the second uses the 1/π it kept.
+fn check_over_pi(prec: u32, x: &Ball, exact_x: &Float) {
+    let want = Float::with_val(
+        prec + 300,
+        exact_x / Float::with_val(prec + 300, Constant::Pi),
+    );
+    let allowance = Mag::from_float(&want)
+        .mul(&Mag::pow2(4 - i64::from(prec)))
+        .add(&x.rad().mul(&Mag::from_float(&Float::with_val(64, 0.32))));
+    for call in ["series", "kept"] {
+        let r = over_pi(prec, || x.clone());
+        assert!(r.contains(&want), "{call} at {prec} bits: x/π not enclosed");
+        assert!(
+            r.rad() <= allowance,
+            "{call} at {prec} bits: radius {} against {}",
+            r.rad().to_float(),
+            allowance.to_float()
+        );
+    }
+}
+
+#[test]
+fn over_pi_encloses_x_over_mpfrs_pi_tightly() {
+    for (i, prec) in [THRESHOLD_BITS - 3, THRESHOLD_BITS + 3, 65_539, 200_003]
+        .into_iter()
+        .enumerate()
+    {
+        // An exact integer, a negative one, a huge and a tiny power of two, and a ball with a
+        // radius (√2 at the working precision): each at its own precision, so each first call
+        // is a first.
+        let prec = prec + 10 * i as u32;
+        let cases: Vec<(Ball, Float)> = vec![
+            (
+                Ball::exact(Float::with_val(prec, 3)),
+                Float::with_val(64, 3),
+            ),
+            (
+                Ball::exact(Float::with_val(prec, -1_000_003)),
+                Float::with_val(64, -1_000_003),
+            ),
+            (
+                Ball::exact(Float::with_val(prec, 1) << 5000u32),
+                Float::with_val(64, 1) << 5000u32,
+            ),
+            (
+                Ball::exact(Float::with_val(prec, 1) >> 5000u32),
+                Float::with_val(64, 1) >> 5000u32,
+            ),
+            (
+                Ball::exact(Float::with_val(prec, 2)).sqrt(),
+                Float::with_val(prec + 300, 2).sqrt(),
+            ),
+        ];
+        for (j, (x, exact_x)) in cases.iter().enumerate() {
+            check_over_pi(prec + j as u32, x, exact_x);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(8))]
+    #[test]
+    fn over_pi_holds_p_over_q_pi(prec in 30_000u32..=120_000, p in -10_000i64..10_000, q in 1i64..1000) {
+        let r = Rational::from((p, q));
+        let x = Ball::rational(&r, prec);
+        let exact_x = Float::with_val(prec + 300, &r);
+        let want = Float::with_val(prec + 300, &exact_x / Float::with_val(prec + 300, Constant::Pi));
+        prop_assert!(over_pi(prec, || x.clone()).contains(&want));
+        prop_assert!(over_pi(prec, || x.clone()).contains(&want));
     }
 }
 

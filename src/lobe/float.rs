@@ -22,6 +22,7 @@ use rug::{Float, Integer, Rational};
 use super::Result;
 use crate::exact::{QSqrt2, Rat, WithLn2};
 use crate::numeric::Ball;
+use crate::numeric::over_pi::over_pi;
 
 use super::{Energy, Factor, Lobe};
 
@@ -155,11 +156,11 @@ pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Ball {
 
 /// An enclosure of an exact energy or factor at `prec` bits.
 ///
-/// For E = π(A + B√2)/L and F = (A + B√2)·(1/π)/L the full-precision operations are: π or 1/π
-/// (whose series ends in the one full-precision division), √2 (odd n only), the sum and one
-/// product; B·√2 and the division by L are passes over the long operand (L, A and B are
-/// integers of far fewer bits than p). Above 2¹⁶ bits π and the algebraic part are computed
-/// side by side.
+/// For E = π(A + B√2)/L and F = (A + B√2)/(L·π) the full-precision operations are: π's series
+/// (which ends in the one full-precision division), √2 (odd n only), the sum and one product;
+/// B·√2 and the division by L are passes over the long operand (L, A and B are integers of far
+/// fewer bits than p). Above 2¹⁶ bits π and the algebraic part are computed side by side, and
+/// F divides by π within the series ([`crate::numeric::over_pi`]).
 ///
 /// ```
 /// use brdfnorm::lobe::{Lobe, closed, float::{self, ExactValue}};
@@ -181,16 +182,14 @@ pub fn exact_approx<R: Rat>(v: ExactValue<'_, R>, prec: u32) -> Ball {
                 x.mul(&pi)
             }
         },
-        // At high precision, with 1/π the one full-precision division is the series' own and
+        // At high precision the one full-precision division is the series' own (over_pi) and
         // L is divided out in integers; below, one division by L·π costs less than a product
         // and a lookup of the cached 1/π.
         ExactValue::Factor(Factor::Algebraic { times_pi }) if prec >= BESIDE_PI_BITS => {
-            let (inv_pi, (num, den)) = beside(
-                prec,
-                || Ball::inv_pi(prec),
-                || over_common_denominator(times_pi, prec),
-            );
-            num.mul(&inv_pi).div_integer(&den)
+            over_pi(prec, || {
+                let (num, den) = over_common_denominator(times_pi, prec);
+                num.div_integer(&den)
+            })
         }
         ExactValue::Factor(Factor::Algebraic { times_pi }) => {
             let (num, den) = over_common_denominator(times_pi, prec);
@@ -210,19 +209,10 @@ const BESIDE_PI_BITS: u32 = 1 << 16;
 /// π and the π-free part `rest`, side by side once the precision pays for a second core (at a
 /// million digits √2 would otherwise wait for π's series), in turn below that.
 fn beside_pi<T: Send>(prec: u32, rest: impl FnOnce() -> T + Send) -> (Ball, T) {
-    beside(prec, || Ball::pi(prec), rest)
-}
-
-/// The constant (π or 1/π) and `rest`, as [`beside_pi`].
-fn beside<T: Send>(
-    prec: u32,
-    constant: impl FnOnce() -> Ball + Send,
-    rest: impl FnOnce() -> T + Send,
-) -> (Ball, T) {
     if prec >= BESIDE_PI_BITS {
-        rayon::join(constant, rest)
+        rayon::join(|| Ball::pi(prec), rest)
     } else {
-        (constant(), rest())
+        (Ball::pi(prec), rest())
     }
 }
 

@@ -8,6 +8,7 @@ mod error;
 pub mod gmp_kernels;
 mod interval;
 mod mag;
+pub mod over_pi;
 pub mod pi;
 pub mod precision;
 pub mod quadrature;

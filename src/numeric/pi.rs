@@ -381,7 +381,7 @@ enum Value {
 /// to floats, the product and the quotient), each by at most 2^(−wp) relative, which is at most
 /// one ulp at `wp` bits of π ∈ [2, 4) and of 1/π ∈ [1/4, 1/2).
 fn series(wp: u32, value: Value) -> Float {
-    let terms = u64::from(wp) / 47 + 2;
+    let terms = series_terms(wp);
     // √10005 does not depend on the series: computed alongside it.
     let (s, root) = rayon::join(
         || split(0, terms, false, 0, &Sieve::new(6 * terms as usize)),
@@ -393,6 +393,67 @@ fn series(wp: u32, value: Value) -> Float {
         Value::Pi => num / t,
         Value::InvPi => t / num,
     }
+}
+
+/// The number of terms for `wp` bits: N = wp/47 + 2, whose tail is below 2^(−wp−8) of the sum.
+fn series_terms(wp: u32) -> u64 {
+    u64::from(wp) / 47 + 2
+}
+
+/// 426880·10005: 1/π = (T/Q)·√10005/(426880·10005).
+pub const INV_PI_DENOMINATOR: u64 = 4_270_934_400;
+
+/// The series for `wp` bits with its top merge left undone: [0, m) and [m, N) as (P₁, Q₁, T₁)
+/// and (Q₂, T₂), so that its sum is T/Q = T₁/Q₁ + (P₁/Q₁)·(T₂/Q₂), within 2^(−wp−8) of the
+/// whole series (and 1/π = (T/Q)·√10005/[`INV_PI_DENOMINATOR`]).
+///
+/// The merge is the series' largest step: three products of two halves, whose results are
+/// about twice the wp bits the sum needs. A caller that divides by π skips it
+/// ([`crate::numeric::over_pi`]).
+///
+/// ```
+/// use brdfnorm::numeric::pi::{series_halves, INV_PI_DENOMINATOR};
+/// use rug::{Float, Integer, Rational, float::Constant};
+/// let h = series_halves(40_000);
+/// // T/Q from the halves, merged here in integers: T = T₁Q₂ + P₁T₂ and Q = Q₁Q₂.
+/// let t = Integer::from(&h.t1 * &h.q2) + Integer::from(&h.p1 * &h.t2);
+/// let q = Integer::from(&h.q1 * &h.q2);
+/// let root = Float::with_val(40_100, 10_005).sqrt();
+/// let inv_pi: Float = Float::with_val(40_100, Rational::from((t, q))) * root / INV_PI_DENOMINATOR;
+/// let want = 1 / Float::with_val(40_100, Constant::Pi);
+/// let err = Float::with_val(40_100, &inv_pi - &want).abs();
+/// assert!(err < (want >> 40_000u32));
+/// ```
+pub fn series_halves(wp: u32) -> SeriesHalves {
+    let terms = series_terms(wp);
+    let sieve = Sieve::new(6 * terms as usize);
+    let m = terms / 2;
+    let (l, r) = rayon::join(
+        || split(0, m, true, 1, &sieve),
+        || split(m, terms, false, 1, &sieve),
+    );
+    SeriesHalves {
+        p1: l.p,
+        q1: l.q,
+        t1: l.t,
+        q2: r.q,
+        t2: r.t,
+    }
+}
+
+/// The two halves of [`series_halves`].
+#[derive(Debug)]
+pub struct SeriesHalves {
+    /// P of the first half, [0, m).
+    pub p1: Integer,
+    /// Q of the first half.
+    pub q1: Integer,
+    /// T of the first half.
+    pub t1: Integer,
+    /// Q of the second half, [m, N).
+    pub q2: Integer,
+    /// T of the second half.
+    pub t2: Integer,
 }
 
 /// The value correctly rounded to `prec` bits from enclosures `enclose(wp)` = (lo, hi) at
