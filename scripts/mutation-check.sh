@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Mutation check of GMP's kernel selection, the rounding decision, the enclosures (intervals, balls with their radius
-# arithmetic, its table-driven ln, exp and atan, x/π through the series' halves, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
+# arithmetic, its table-driven ln, exp and atan, x/π through the series' halves, products on two cores, complex disks, enclosed nodes and the certified quadrature), the certificate checker and the interval route's prover and checker: each mutant
 # below weakens one line of the source; the tests named must fail on every one. The tree is restored after each mutant (and on exit), so the
 # check never leaves a mutated file behind.
 #
@@ -361,10 +361,18 @@ MUTANTS=(
     '                let e = a[i].1.min(b[j].1);'
     '                let e = a[i].1.max(b[j].1);'
     'pi'
-  'src/numeric/decimal.rs'
-    '    (high << j) + low'
-    '    (high << j) - low'
-    'digits'
+  'src/numeric/split_product.rs'
+    '    let p = (high << j) + low;'
+    '    let p = (high << j) - low;'
+    'split_product digits'
+  'src/numeric/split_product.rs'
+    '    if long.is_negative() { -p } else { p }'
+    '    p'
+    'split_product'
+  'src/numeric/split_product.rs'
+    '    v <<= shift as i32;'
+    '    v <<= (shift + 1) as i32;'
+    'split_product'
   'src/numeric/over_pi.rs'
     '    let sum = first.add(&second);'
     '    let sum = first.add(&second.mul_pow2(-64));'

@@ -411,6 +411,28 @@ impl Ball {
     /// ```
     pub fn mul(&self, o: &Ball) -> Ball {
         let (mid, err) = nearest(self.prec_with(o), &self.mid * &o.mid);
+        self.product(o, mid, err)
+    }
+
+    /// The product, its midpoints multiplied on two cores
+    /// ([`super::split_product::float_product`]): the same ball as [`Ball::mul`], in about
+    /// half the time for long operands, with somewhat more work. For a step that has the
+    /// machine to itself.
+    ///
+    /// ```
+    /// use brdfnorm::numeric::Ball;
+    /// let (a, b) = (Ball::pi(200_000), Ball::inv_pi(200_000).neg());
+    /// let (m, n) = (a.mul(&b), a.mul_two_cores(&b));
+    /// assert_eq!((m.mid(), m.rad()), (n.mid(), n.rad()));
+    /// ```
+    pub fn mul_two_cores(&self, o: &Ball) -> Ball {
+        let (mid, dir) = super::split_product::float_product(&self.mid, &o.mid, self.prec_with(o));
+        let err = rounding_error(&mid, dir);
+        self.product(o, mid, err)
+    }
+
+    /// The ball of a product from its rounded midpoint and that rounding's error.
+    fn product(&self, o: &Ball, mid: Float, err: Mag) -> Ball {
         // |a|·r_b + |b|·r_a + r_a·r_b: a factor's magnitude is read only where the other
         // factor has a radius (an exact node or constant often has none).
         let part = |m: &Float, r: &Mag| {

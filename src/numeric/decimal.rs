@@ -11,6 +11,7 @@ use super::error::Error;
 use super::interval::Interval;
 use super::mag::Mag;
 use super::precision;
+use super::split_product::product;
 use super::ziv_rounding::Target;
 
 /// ±0.d₁d₂…d_D × 10^exp: a decimal with D significant digits, d₁ ≠ 0 (or the single digit 0).
@@ -253,7 +254,7 @@ pub fn truncated_digits(x: &Float, n: u64) -> Option<(bool, String, i64)> {
 /// the split and G = m·10^(k−h), the upper digits are H = ⌊G·2^e2⌋ and the lower h digits
 /// L = ⌊(G mod 2^−e2)·10^h·2^e2⌋, so that ⌊m·2^e2·10^k⌋ = H·10^h + L exactly. The two halves
 /// cost one product each in place of a full-length division; each product runs as two halves,
-/// one per core ([`long_product`]), and so do the two conversions.
+/// one per core ([`product`]), and so do the two conversions.
 fn scaled_digits(m: &Integer, e2: i32, k: i64, n: i64) -> String {
     let h = n / 2;
     let bits = f64::from(m.significant_bits()) + k as f64 * std::f64::consts::LOG2_10;
@@ -262,9 +263,9 @@ fn scaled_digits(m: &Integer, e2: i32, k: i64, n: i64) -> String {
     }
     let s = e2.unsigned_abs();
     let (upper, lower) = rayon::join(|| pow(k - h), || pow(h));
-    let g = long_product(m, &upper);
+    let g = product(m, &upper);
     let hi = Integer::from(&g >> s);
-    let lo = long_product(&g.keep_bits(s), &lower) >> s;
+    let lo = product(&g.keep_bits(s), &lower) >> s;
     let (mut out, lo) = rayon::join(|| hi.to_string_radix(10), || lo.to_string_radix(10));
     if hi == 0 {
         return lo;
@@ -273,19 +274,6 @@ fn scaled_digits(m: &Integer, e2: i32, k: i64, n: i64) -> String {
     out.push_str(&"0".repeat(h - lo.len()));
     out.push_str(&lo);
     out
-}
-
-/// a·b for a ≥ 0 about twice as long as b, as two halves of a times b, one per core: the same
-/// work as GMP's one unbalanced product (which it forms in pieces of b's length) or less (at a
-/// million digits the two halves took 0.64 of its time, in turn), in half the time.
-fn long_product(a: &Integer, b: &Integer) -> Integer {
-    let j = a.significant_bits() / 2;
-    if j < SPLIT_CONVERSION_BITS / 2 {
-        return Integer::from(a * b);
-    }
-    let (high, low) = (Integer::from(a >> j), Integer::from(a.keep_bits_ref(j)));
-    let (high, low) = rayon::join(|| high * b, || low * b);
-    (high << j) + low
 }
 
 /// 10^j as an integer, for the digit counts of a conversion (j ≥ 0, below 2³²).

@@ -12,6 +12,7 @@ pub mod over_pi;
 pub mod pi;
 pub mod precision;
 pub mod quadrature;
+pub mod split_product;
 pub mod ziv_rounding;
 
 pub use ball::Ball;

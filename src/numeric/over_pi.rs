@@ -9,10 +9,10 @@
 //!
 //! and the second term is about P₁/Q₁ ≈ 2^(−p/2) of the first, so it needs only the precision
 //! its share of the sum calls for. One core forms T₁/Q₁ at p bits while the other forms the
-//! second term; x·√10005 is formed beside the series; one product remains. Every step is a
-//! ball operation, so the result encloses x/π whatever precision the second term is given, and
-//! the sum is widened by the series' tail, 2^(−p−8) of it (the term count of
-//! [`super::pi::series_halves`]).
+//! second term; x·√10005 is formed beside the series; one product remains, on both cores
+//! ([`Ball::mul_two_cores`]). Every step is a ball operation, so the result encloses x/π
+//! whatever precision the second term is given, and the sum is widened by the series' tail,
+//! 2^(−p−8) of it (the term count of [`super::pi::series_halves`]).
 //!
 //! ```
 //! use brdfnorm::numeric::{Ball, over_pi::over_pi};
@@ -64,8 +64,9 @@ pub fn over_pi(prec: u32, x: impl FnOnce() -> Ball + Send) -> Ball {
         },
     );
     let sum = series_sum(&halves, prec);
+    // Nothing else runs now: the product takes both cores.
     let value = x
-        .mul(&sum)
+        .mul_two_cores(&sum)
         .div_integer(&Integer::from(pi::INV_PI_DENOMINATOR));
     kept().lock().expect("kept series").insert(
         prec,

@@ -1,0 +1,77 @@
+//! Long products on two cores: a·b as the two halves of the longer operand times the other.
+//!
+//! GMP multiplies on one core. With a = a₁·2^j + a₀, a·b = (a₁·b)·2^j + a₀·b, two products side
+//! by side and one addition. Their work is that of a·b or somewhat more. Measured with GMP here,
+//! one half of an n × n product took 0.55 of its time at 3.3·10⁵ bits and 0.74 at 3.3·10⁶ bits;
+//! a half of a 2n × n product took 0.53 and 0.32 (GMP forms a long-by-short product in pieces
+//! of the short operand's length). So the split is for steps that have the machine to
+//! themselves (the product after π's series, the decimal conversion): where the other core is
+//! busy, rayon runs the halves one after the other and the extra work is lost.
+//!
+//! ```
+//! use brdfnorm::numeric::split_product::product;
+//! use rug::Integer;
+//! let a = Integer::from(Integer::u_pow_u(3, 200_000)) - 1u32;
+//! let b = Integer::from(Integer::u_pow_u(7, 90_000)) * -1;
+//! assert_eq!(product(&a, &b), Integer::from(&a * &b));
+//! ```
+
+use std::cmp::Ordering;
+
+use rug::float::Round;
+use rug::{Float, Integer};
+
+/// From this length (in bits) of the longer operand on, a product is split.
+pub const SPLIT_PRODUCT_BITS: u32 = 1 << 17;
+
+/// a·b exactly, the longer operand split in halves, one per core, from
+/// [`SPLIT_PRODUCT_BITS`] bits on (module docs).
+pub fn product(a: &Integer, b: &Integer) -> Integer {
+    let (long, short) = if a.significant_bits() >= b.significant_bits() {
+        (a, b)
+    } else {
+        (b, a)
+    };
+    if long.significant_bits() < SPLIT_PRODUCT_BITS {
+        return Integer::from(a * b);
+    }
+    // Halves of |long| (shifts of a negative number would round toward −∞); the sign after.
+    let abs = Integer::from(long.abs_ref());
+    let j = abs.significant_bits() / 2;
+    let (high, low) = (
+        Integer::from(&abs >> j),
+        Integer::from(abs.keep_bits_ref(j)),
+    );
+    let (high, low) = rayon::join(|| high * short, || low * short);
+    let p = (high << j) + low;
+    if long.is_negative() { -p } else { p }
+}
+
+/// x·y rounded to nearest at `prec` bits, with the direction of the rounding (as MPFR reports
+/// it): the exact product of the mantissas by [`product`], rounded once, so the same value as
+/// MPFR's product. Zeros, non-finite values and exponents near MPFR's range go to MPFR.
+///
+/// ```
+/// use brdfnorm::numeric::split_product::float_product;
+/// use rug::{Float, float::{Constant, Round}};
+/// let x = Float::with_val(300_000, Constant::Pi);
+/// let y = -Float::with_val(300_000, 2).sqrt();
+/// assert_eq!(float_product(&x, &y, 300_000), Float::with_val_round(300_000, &x * &y, Round::Nearest));
+/// ```
+pub fn float_product(x: &Float, y: &Float, prec: u32) -> (Float, Ordering) {
+    let mpfr = || Float::with_val_round(prec, x * y, Round::Nearest);
+    if x.prec().max(y.prec()) < SPLIT_PRODUCT_BITS || !x.is_normal() || !y.is_normal() {
+        return mpfr();
+    }
+    let (Some((mx, ex)), Some((my, ey))) = (x.to_integer_exp(), y.to_integer_exp()) else {
+        return mpfr();
+    };
+    let shift = i64::from(ex) + i64::from(ey);
+    let top = shift + i64::from(mx.significant_bits() + my.significant_bits());
+    if shift.abs() > 1 << 28 || top.abs() > 1 << 28 {
+        return mpfr();
+    }
+    let (mut v, dir) = Float::with_val_round(prec, product(&mx, &my), Round::Nearest);
+    v <<= shift as i32;
+    (v, dir)
+}
