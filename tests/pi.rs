@@ -53,10 +53,35 @@ fn the_series_reciprocal_is_mpfrs_inverse_pi_bit_for_bit() {
     }
 }
 
+/// The halves' sum T/Q, merged exactly here, is within 2^(−wp−8) of 1/π·426880·√10005 (the
+/// series' whole sum): the tail bound that `over_pi` widens its sum by, checked against MPFR's
+/// π at 300 bits more.
+#[test]
+fn the_halves_sum_is_within_the_claimed_tail() {
+    use brdfnorm::numeric::pi::{INV_PI_DENOMINATOR, series_halves};
+    use rug::Integer;
+    for wp in [THRESHOLD_BITS, 65_536, 100_003] {
+        let h = series_halves(wp);
+        let t = Integer::from(&h.t1 * &h.q2) + Integer::from(&h.p1 * &h.t2);
+        let q = Integer::from(&h.q1 * &h.q2);
+        let w = wp + 300;
+        let sum = Float::with_val(w, Rational::from((t, q)));
+        // The whole series' sum: 426880·10005/(√10005·π).
+        let whole = Float::with_val(w, INV_PI_DENOMINATOR)
+            / (Float::with_val(w, 10_005).sqrt() * Float::with_val(w, Constant::Pi));
+        let err = Float::with_val(w, &sum - &whole).abs();
+        assert!(
+            err < (whole >> (wp + 8)),
+            "wp {wp}: the tail exceeds 2^(−wp−8)"
+        );
+    }
+}
+
 /// x/π by [`over_pi`] holds x/π computed with MPFR's π at 300 bits more, and its radius is
 /// within 2⁴ ulps of the value's (plus what x's own radius contributes), at each x and at
-/// precisions on both sides of the threshold. Each precision is used only here, so the first
-/// call sums the series and the second uses the 1/π it kept.
+/// precisions on both sides of the threshold. Above it, each precision is used only here (the
+/// property test below stays between 40 000 and 100 000 bits), so the first call sums the series
+/// and the second uses the 1/π it kept; below it, both calls are x·(1/π).
 fn check_over_pi(prec: u32, x: &Ball, exact_x: &Float) {
     let want = Float::with_val(
         prec + 300,
@@ -79,7 +104,7 @@ fn check_over_pi(prec: u32, x: &Ball, exact_x: &Float) {
 
 #[test]
 fn over_pi_encloses_x_over_mpfrs_pi_tightly() {
-    for (i, prec) in [THRESHOLD_BITS - 3, THRESHOLD_BITS + 3, 65_539, 200_003]
+    for (i, prec) in [THRESHOLD_BITS - 3, THRESHOLD_BITS + 3, 100_501, 200_003]
         .into_iter()
         .enumerate()
     {
@@ -118,7 +143,7 @@ fn over_pi_encloses_x_over_mpfrs_pi_tightly() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(8))]
     #[test]
-    fn over_pi_holds_p_over_q_pi(prec in 30_000u32..=120_000, p in -10_000i64..10_000, q in 1i64..1000) {
+    fn over_pi_holds_p_over_q_pi(prec in 40_000u32..=100_000, p in -10_000i64..10_000, q in 1i64..1000) {
         let r = Rational::from((p, q));
         let x = Ball::rational(&r, prec);
         let exact_x = Float::with_val(prec + 300, &r);

@@ -2,7 +2,7 @@
 //! correctly rounded floats with the same reported direction, the same balls.
 
 use brdfnorm::numeric::Ball;
-use brdfnorm::numeric::split_product::{SPLIT_PRODUCT_BITS, float_product, product};
+use brdfnorm::numeric::split_product::{SHORT_BITS, SPLIT_PRODUCT_BITS, float_product, product};
 use proptest::prelude::*;
 use rug::float::{Constant, Round};
 use rug::{Float, Integer};
@@ -17,15 +17,17 @@ fn long_integer(bits: u32, seed: u32, negative: bool) -> Integer {
 
 #[test]
 fn split_products_are_gmps_products() {
-    let t = SPLIT_PRODUCT_BITS;
+    let (t, short) = (SPLIT_PRODUCT_BITS, SHORT_BITS);
+    // At and above both thresholds (split), and a long operand with a short one of a few words
+    // below its threshold, which GMP takes in one pass.
     for (la, lb) in [
-        (t - 1, t - 1),
-        (t, 1),
+        (t, short),
         (t, t),
         (t + 1, t / 2),
         (3 * t, t),
         (t, 5 * t),
         (2_000_003, 1_000_001),
+        (3 * t, short - 1),
     ] {
         for (na, nb) in [(false, false), (true, false), (false, true), (true, true)] {
             let a = long_integer(la, la ^ 0x5a5a, na);
@@ -37,7 +39,7 @@ fn split_products_are_gmps_products() {
             );
         }
     }
-    // Zero and one.
+    // Zero and one against a long operand.
     let a = long_integer(3 * t, 1, true);
     assert_eq!(product(&a, &Integer::new()), 0);
     assert_eq!(product(&Integer::from(1), &a), a);
@@ -46,13 +48,13 @@ fn split_products_are_gmps_products() {
 #[test]
 fn float_products_are_mpfrs_correctly_rounded_products() {
     let pi = |p: u32| Float::with_val(p, Constant::Pi);
+    // Each with a midpoint of 2^17 bits or more, so that the product is split.
     for (px, py, prec) in [
         (300_000u32, 300_000u32, 300_000u32),
         (300_000, 150_000, 300_000),
         (150_000, 300_000, 100_000),
         (200_000, 200_000, 400_001),
-        (SPLIT_PRODUCT_BITS, 64, SPLIT_PRODUCT_BITS),
-        (1_000, 1_000, 1_000),
+        (SPLIT_PRODUCT_BITS, SHORT_BITS, SPLIT_PRODUCT_BITS),
     ] {
         let x = pi(px) * -3i32;
         let y = Float::with_val(py, 2).sqrt() >> 700u32;
@@ -62,20 +64,26 @@ fn float_products_are_mpfrs_correctly_rounded_products() {
             "{px} × {py} bits to {prec}"
         );
     }
-    // Exact products report Equal; zeros and infinities go through MPFR.
+    // An exact product reports Equal.
     let x = Float::with_val(200_000, 3) << 100_000u32;
     let y = Float::with_val(200_000, -5i32);
     assert_eq!(
         float_product(&x, &y, 200_000),
         (
-            Float::with_val(200_000, -15) << 100_000u32,
+            Float::with_val(200_000, -15i32) << 100_000u32,
             std::cmp::Ordering::Equal
         )
     );
-    let z = Float::with_val(200_000, 0);
-    assert_eq!(float_product(&x, &z, 200_000).0, 0);
-    let inf = Float::with_val(200_000, rug::float::Special::Infinity);
-    assert!(float_product(&inf, &y, 200_000).0.is_infinite());
+    // Ties: x = 2^p + 1 (p + 1 bits, odd) times a long 1 rounds to p bits by ties to even, down;
+    // 2^p + 3 rounds up. Both with the direction MPFR reports.
+    let p = 200_000u32;
+    let one = Float::with_val(p, 1);
+    for tail in [1u32, 3] {
+        let x = Float::with_val(p + 1, Integer::from(Integer::u_pow_u(2, p)) + tail);
+        let want = Float::with_val_round(p, &x * &one, Round::Nearest);
+        assert_ne!(want.1, std::cmp::Ordering::Equal);
+        assert_eq!(float_product(&x, &one, p), want, "2^p + {tail}");
+    }
 }
 
 #[test]

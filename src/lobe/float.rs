@@ -156,11 +156,13 @@ pub fn with_ln2_approx<R: Rat>(x: &WithLn2<R>, prec: u32) -> Ball {
 
 /// An enclosure of an exact energy or factor at `prec` bits.
 ///
-/// For E = π(A + B√2)/L and F = (A + B√2)/(L·π) the full-precision operations are: π's series
-/// (which ends in the one full-precision division), √2 (odd n only), the sum and one product;
-/// B·√2 and the division by L are passes over the long operand (L, A and B are integers of far
-/// fewer bits than p). Above 2¹⁶ bits π and the algebraic part are computed side by side, and
-/// F divides by π within the series ([`crate::numeric::over_pi`]).
+/// For E = π(A + B√2)/L the full-precision operations are: π's series (which ends in the one
+/// full-precision division), √2 (odd n only), the sum and one product; B·√2 and the division by
+/// L are passes over the long operand (L, A and B are integers of far fewer bits than p). Above
+/// 2¹⁶ bits π and the algebraic part are computed side by side. F = (A + B√2)/(L·π) above 2¹⁶
+/// bits divides by π within the series ([`crate::numeric::over_pi`]): √2 and √10005 and a
+/// product by √10005 beside the series, the series' halves, one division and one product after
+/// it.
 ///
 /// ```
 /// use brdfnorm::lobe::{Lobe, closed, float::{self, ExactValue}};

@@ -415,9 +415,9 @@ impl Ball {
     }
 
     /// The product, its midpoints multiplied on two cores
-    /// ([`super::split_product::float_product`]): the same ball as [`Ball::mul`], in about
-    /// half the time for long operands, with somewhat more work. For a step that has the
-    /// machine to itself.
+    /// ([`super::split_product::float_product`]): the same ball as [`Ball::mul`], for long
+    /// operands in about 0.85 of its time at 3.3·10⁵ bits and 0.78 at 3.3·10⁶, with more work.
+    /// For a step that has the machine to itself.
     ///
     /// ```
     /// use brdfnorm::numeric::Ball;

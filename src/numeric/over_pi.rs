@@ -68,14 +68,16 @@ pub fn over_pi(prec: u32, x: impl FnOnce() -> Ball + Send) -> Ball {
     let value = x
         .mul_two_cores(&sum)
         .div_integer(&Integer::from(pi::INV_PI_DENOMINATOR));
-    kept().lock().expect("kept series").insert(
-        prec,
-        Kept {
+    // A call at the same precision beside this one may have kept its own (the same) sums first.
+    kept()
+        .lock()
+        .expect("kept series")
+        .entry(prec)
+        .or_insert(Kept {
             sum,
             root,
             inv_pi: None,
-        },
-    );
+        });
     value
 }
 
@@ -114,16 +116,24 @@ fn kept() -> &'static Mutex<HashMap<u32, Kept>> {
     KEPT.get_or_init(|| Mutex::new(HashMap::new()))
 }
 
-/// 1/π from the kept series at `prec`, if a call has summed it.
+/// 1/π from the kept series at `prec`, if a call has summed it. Its product is formed outside
+/// the lock, so that calls at other precisions do not wait for it.
 fn kept_inv_pi(prec: u32) -> Option<Ball> {
-    let mut kept = kept().lock().expect("kept series");
-    let k = kept.get_mut(&prec)?;
-    let inv_pi = k.inv_pi.get_or_insert_with(|| {
-        k.sum
-            .mul(&k.root)
-            .div_integer(&Integer::from(pi::INV_PI_DENOMINATOR))
-    });
-    Some(inv_pi.clone())
+    let (sum, root) = {
+        let kept = kept().lock().expect("kept series");
+        let k = kept.get(&prec)?;
+        if let Some(inv_pi) = &k.inv_pi {
+            return Some(inv_pi.clone());
+        }
+        (k.sum.clone(), k.root.clone())
+    };
+    let inv_pi = sum
+        .mul(&root)
+        .div_integer(&Integer::from(pi::INV_PI_DENOMINATOR));
+    if let Some(k) = kept().lock().expect("kept series").get_mut(&prec) {
+        k.inv_pi.get_or_insert_with(|| inv_pi.clone());
+    }
+    Some(inv_pi)
 }
 
 /// Drops every cached π: the kept series sums here and [`pi::clear_cache`]'s values (for

@@ -377,7 +377,7 @@ enum Value {
 }
 
 /// π (or 1/π) at `wp` bits from N terms, with an error below 8 ulps: the series' tail is below
-/// 2^(−wp−8) for N = wp/47.1 + 2, and six operations round to nearest (√10005, ×426880, Q and T
+/// 2^(−wp−8) for N = wp/47 + 2 ([`series_terms`]), and six operations round to nearest (√10005, ×426880, Q and T
 /// to floats, the product and the quotient), each by at most 2^(−wp) relative, which is at most
 /// one ulp at `wp` bits of π ∈ [2, 4) and of 1/π ∈ [1/4, 1/2).
 fn series(wp: u32, value: Value) -> Float {
@@ -396,6 +396,14 @@ fn series(wp: u32, value: Value) -> Float {
 }
 
 /// The number of terms for `wp` bits: N = wp/47 + 2, whose tail is below 2^(−wp−8) of the sum.
+///
+/// The terms t_k alternate in sign and shrink: |t_(k+1)/t_k| is
+/// 8(6k+1)(6k+3)(6k+5)/((k+1)³·640320³) · (A + B(k+1))/(A + Bk), below
+/// 2^(−47.11)·(A + B(k+1))/(A + Bk) since (6k+1)(6k+3)(6k+5) < 216(k+1)³ and
+/// 1728/640320³ < 2^(−47.11). So |t_N| < t₀·2^(−47.11·N)·(1 + (B/A)·N), where N > wp/47 + 1
+/// gives 47.11·N > wp + 47.11 and 1 + 40.2·N < 2³² for wp < 2³²: |t_N| < t₀·2^(−wp−15). The
+/// tail of an alternating series with shrinking terms is at most its first term, and the sum
+/// exceeds t₀ − |t₁| > t₀/2: the tail is below 2^(−wp−14) of the sum.
 fn series_terms(wp: u32) -> u64 {
     u64::from(wp) / 47 + 2
 }
@@ -500,7 +508,8 @@ pub fn chudnovsky(prec: u32) -> Float {
 
 /// 1/π correctly rounded (to nearest) to `prec` bits by the same series: T/(426880·√10005·Q)
 /// where π is (426880·√10005·Q)/T, so a caller that divides by π saves a full-precision
-/// division (F = (A + B√2)/(L·π) becomes a product by 1/π and a division by the short L).
+/// division. (F at high precision divides by π inside the series instead:
+/// [`crate::numeric::over_pi`].)
 ///
 /// ```
 /// use brdfnorm::numeric::pi::chudnovsky_inv;
@@ -578,7 +587,8 @@ pub fn inv_pi(prec: u32) -> Float {
 }
 
 /// Drops the cached values (for benchmarks that time π from nothing); later calls recompute the
-/// same correctly rounded values.
+/// same correctly rounded values. The series sums that [`crate::numeric::over_pi`] keeps are
+/// dropped by its own `clear_cache`, which calls this one.
 ///
 /// ```
 /// use brdfnorm::numeric::pi::{clear_cache, pi};

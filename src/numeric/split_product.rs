@@ -1,10 +1,11 @@
 //! Long products on two cores: a·b as the two halves of the longer operand times the other.
 //!
 //! GMP multiplies on one core. With a = a₁·2^j + a₀, a·b = (a₁·b)·2^j + a₀·b, two products side
-//! by side and one addition. Their work is that of a·b or somewhat more. Measured with GMP here,
-//! one half of an n × n product took 0.55 of its time at 3.3·10⁵ bits and 0.74 at 3.3·10⁶ bits;
-//! a half of a 2n × n product took 0.53 and 0.32 (GMP forms a long-by-short product in pieces
-//! of the short operand's length). So the split is for steps that have the machine to
+//! by side and one addition. `cargo bench --bench split_product` measures it against GMP's one
+//! product here. One half of an n × n product takes 0.64 of the whole's time at 3.3·10⁵ bits
+//! and 0.56 at 3.3·10⁶; of a 2n × n product, 0.82 and 0.57. The split product on two cores,
+//! with its copies, its sum and the hand-off, takes 0.85 and 0.78 (n × n), 1.01 and 0.70
+//! (2n × n). Its work is larger than GMP's. So the split is for steps that have the machine to
 //! themselves (the product after π's series, the decimal conversion): where the other core is
 //! busy, rayon runs the halves one after the other and the extra work is lost.
 //!
@@ -21,25 +22,30 @@ use std::cmp::Ordering;
 use rug::float::Round;
 use rug::{Float, Integer};
 
-/// From this length (in bits) of the longer operand on, a product is split.
+/// From this length (in bits) of the longer operand on, a product is split...
 pub const SPLIT_PRODUCT_BITS: u32 = 1 << 17;
 
+/// ... when the shorter has this many bits or more.
+pub const SHORT_BITS: u32 = 1 << 14;
+
 /// a·b exactly, the longer operand split in halves, one per core, from
-/// [`SPLIT_PRODUCT_BITS`] bits on (module docs).
+/// [`SPLIT_PRODUCT_BITS`] bits on with a shorter operand of [`SHORT_BITS`] or more (module
+/// docs).
 pub fn product(a: &Integer, b: &Integer) -> Integer {
     let (long, short) = if a.significant_bits() >= b.significant_bits() {
         (a, b)
     } else {
         (b, a)
     };
-    if long.significant_bits() < SPLIT_PRODUCT_BITS {
+    // A short operand of a few words makes GMP's product one linear pass: nothing to share.
+    if long.significant_bits() < SPLIT_PRODUCT_BITS || short.significant_bits() < SHORT_BITS {
         return Integer::from(a * b);
     }
     // Halves of |long| (shifts of a negative number would round toward −∞); the sign after.
-    let abs = Integer::from(long.abs_ref());
+    let abs = long.as_abs();
     let j = abs.significant_bits() / 2;
     let (high, low) = (
-        Integer::from(&abs >> j),
+        Integer::from(&*abs >> j),
         Integer::from(abs.keep_bits_ref(j)),
     );
     let (high, low) = rayon::join(|| high * short, || low * short);
