@@ -28,6 +28,12 @@ pub const SPLIT_PRODUCT_BITS: u32 = 1 << 17;
 /// ... when the shorter has this many bits or more.
 pub const SHORT_BITS: u32 = 1 << 14;
 
+/// Whether operands of these lengths (in bits) are split. A short operand of a few words makes
+/// GMP's product one linear pass: nothing to share.
+fn splits(long_bits: u32, short_bits: u32) -> bool {
+    long_bits >= SPLIT_PRODUCT_BITS && short_bits >= SHORT_BITS
+}
+
 /// a·b exactly, the longer operand split in halves, one per core, from
 /// [`SPLIT_PRODUCT_BITS`] bits on with a shorter operand of [`SHORT_BITS`] or more (module
 /// docs).
@@ -37,8 +43,7 @@ pub fn product(a: &Integer, b: &Integer) -> Integer {
     } else {
         (b, a)
     };
-    // A short operand of a few words makes GMP's product one linear pass: nothing to share.
-    if long.significant_bits() < SPLIT_PRODUCT_BITS || short.significant_bits() < SHORT_BITS {
+    if !splits(long.significant_bits(), short.significant_bits()) {
         return Integer::from(a * b);
     }
     // Halves of |long| (shifts of a negative number would round toward −∞); the sign after.
@@ -66,7 +71,10 @@ pub fn product(a: &Integer, b: &Integer) -> Integer {
 /// ```
 pub fn float_product(x: &Float, y: &Float, prec: u32) -> (Float, Ordering) {
     let mpfr = || Float::with_val_round(prec, x * y, Round::Nearest);
-    if x.prec().max(y.prec()) < SPLIT_PRODUCT_BITS || !x.is_normal() || !y.is_normal() {
+    // A mantissa has at most its precision's bits: where those would not split, MPFR's own
+    // product saves the copies.
+    let (long, short) = (x.prec().max(y.prec()), x.prec().min(y.prec()));
+    if !splits(long, short) || !x.is_normal() || !y.is_normal() {
         return mpfr();
     }
     let (Some((mx, ex)), Some((my, ey))) = (x.to_integer_exp(), y.to_integer_exp()) else {
